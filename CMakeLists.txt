@@ -40,7 +40,7 @@ endif()
 # Sources are globbed per directory so that a new model or analysis is one
 # file (plus one registry line and one test).
 file(GLOB CONING_LIB_SRC CONFIGURE_DEPENDS
-     src/core/*.c src/models/*.c src/analysis/*.c)
+     src/core/*.c src/ballistics/*.c src/models/*.c src/analysis/*.c)
 add_library(coning ${CONING_LIB_SRC})
 target_include_directories(coning PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

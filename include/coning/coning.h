@@ -1,7 +1,10 @@
 /* coning/coning.h -- the whole public API. */
 #ifndef CONING_CONING_H
 #define CONING_CONING_H
+#include "coning/aero.h"
 #include "coning/analysis.h"
+#include "coning/atmosphere.h"
+#include "coning/ballistics.h"
 #include "coning/deck.h"
 #include "coning/err.h"
 #include "coning/integrate.h"
@@ -10,5 +13,6 @@
 #include "coning/output.h"
 #include "coning/plot.h"
 #include "coning/rate.h"
+#include "coning/table.h"
 #include "coning/units.h"
 #endif
