@@ -20,8 +20,18 @@ typedef struct {
   const double *x, *y; /* n points */
   size_t n;
   const char *label; /* legend text, or NULL */
-  int style;         /* 0 line, 1 points, 2 dashed line */
+  int style;         /* 0 line, 1 points, 2 dashed line, CONING_PLOT_FILL*; plus
+                        CONING_PLOT_COLOR(k) to choose the colour */
 } coning_series;
+
+/* series styles beyond 0 line, 1 points, 2 dashed: a closed polygon filled
+ * with a light tint (green, or orange for _WARN), drawn in series order,
+ * so list it first to keep the lines above it */
+enum { CONING_PLOT_FILL = 3, CONING_PLOT_FILL_WARN = 4 };
+/* a series' colour other than the one of its index (k: 1 black, 2 blue,
+ * 3 red, 4 green, 5 orange, 6 purple, 7 brown, 8 pink, 9 grey, 10 olive),
+ * added to the style: 2 | CONING_PLOT_COLOR(3) is a red dashed line */
+#define CONING_PLOT_COLOR(k) ((k) << 4)
 
 /* corner of a panel's legend (the default, 0, is top right) */
 enum {
@@ -38,6 +48,7 @@ typedef struct {
   size_t nseries;
   double xmin, xmax, ymin, ymax; /* all zero: from the data */
   int legend;                    /* CONING_LEGEND_* corner */
+  int equal; /* 1: equal scales on x and y (the ranges widened to fit) */
 } coning_panel;
 
 typedef struct {

@@ -25,6 +25,8 @@ extern const coning_analysis coning_analysis_coning_rates;      /* 6a */
 extern const coning_analysis coning_analysis_pam_slag;          /* 6a */
 extern const coning_analysis coning_analysis_missile_stability; /* 6b */
 extern const coning_analysis coning_analysis_roll_resonance;    /* 6b */
+/* spinning projectiles (McCoy, Modern Exterior Ballistics ch. 9-10) */
+extern const coning_analysis coning_analysis_trajectory;
 
 static const coning_analysis *const analyses[] = {
     &coning_analysis_simulate,
@@ -45,7 +47,8 @@ static const coning_analysis *const analyses[] = {
     &coning_analysis_pam_slag,          /* 6a */
     &coning_analysis_missile_stability, /* 6b */
     &coning_analysis_roll_resonance,    /* 6b */
-    NULL};
+    /* projectiles */
+    &coning_analysis_trajectory, NULL};
 
 const coning_analysis *const *coning_analyses(void)
 {

@@ -11,11 +11,13 @@
 #include "coning/plot.h"
 
 /* Colour map 0: white background, black axes, then a palette that stays
- * distinguishable in print. */
+ * distinguishable in print; 11-14 the fills (CONING_PLOT_FILL, _WARN) and
+ * their darker legend text. */
 static const int palette[][3] = {
     {255, 255, 255}, {0, 0, 0},       {31, 119, 180},  {214, 39, 40},
     {44, 160, 44},   {255, 127, 14},  {148, 103, 189}, {140, 86, 75},
-    {227, 119, 194}, {127, 127, 127}, {188, 189, 34}};
+    {227, 119, 194}, {127, 127, 127}, {188, 189, 34},  {204, 235, 197},
+    {0, 109, 44},    {253, 208, 162}, {166, 54, 3}};
 
 static double tr(double v, int log)
 {
@@ -73,7 +75,8 @@ static int span_decades(const coning_panel *p, int y)
  * title can span the whole width. (c0, r0)-(c1, r1): the panel's cell in
  * normalised page coordinates. */
 static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
-                       double r1, int grid, double cs, double *bx, double *by)
+                       double r1, int grid, double cs, double W, double H,
+                       double *bx, double *by)
 {
   coning_panel copy = *pin;
   const coning_panel *p = &copy;
@@ -85,6 +88,19 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
   plvpor(c0 + (grid ? 0.14 : 0.1) * cw, c0 + 0.95 * cw, r0 + 0.17 * ch,
          r0 + 0.85 * ch);
   panel_limits(p, &x0, &x1, &y0, &y1);
+  if (p->equal && !p->logx && !p->logy) {
+    /* widen one range about its middle so that a unit is as long on both
+     * axes (pixels of the viewport set above) */
+    const double pw = (0.95 - (grid ? 0.14 : 0.1)) * cw * W, ph = 0.68 * ch * H;
+    const double sx = pw / (x1 - x0), sy = ph / (y1 - y0);
+    if (sx > sy) {
+      const double m = 0.5 * (x0 + x1), hw = 0.5 * pw / sy;
+      x0 = m - hw, x1 = m + hw;
+    } else {
+      const double m = 0.5 * (y0 + y1), hh = 0.5 * ph / sx;
+      y0 = m - hh, y1 = m + hh;
+    }
+  }
   plwind(x0, x1, y0, y1);
   plcol0(1);
   plschr(0, 0.9 * cs);
@@ -105,14 +121,23 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
       by[m] = y;
       m++;
     }
-    plcol0((PLINT)(2 + s % 9));
-    pllsty(se->style == 2 ? 2 : 1);
+    const int style = se->style & 15, color = se->style >> 4;
+    const int fill =
+        style == CONING_PLOT_FILL || style == CONING_PLOT_FILL_WARN;
+    const int warn = style == CONING_PLOT_FILL_WARN;
+    plcol0(fill        ? (warn ? 13 : 11)
+           : color > 0 ? (PLINT)color
+                       : (PLINT)(2 + s % 9));
+    pllsty(style == 2 ? 2 : 1);
     plwidth(1.5);
-    if (se->style == 1)
+    if (style == 1)
       plpoin((PLINT)m, bx, by, 17);
+    else if (fill && m > 2)
+      plfill((PLINT)m, bx, by);
     else if (m > 1)
       plline((PLINT)m, bx, by);
     pllsty(1);
+    if (fill) plcol0(warn ? 14 : 12); /* legend text darker than the fill */
     if (se->label && p->nseries > 1) {
       /* legend: a short text list in a corner, in the series colour */
       const int left = p->legend == CONING_LEGEND_TOP_LEFT ||
@@ -155,7 +180,8 @@ static int draw(const coning_figure *fig, const char *dev, const char *out,
     const double rh = top / (double)nrow;
     draw_panel(&fig->panel[i], (double)c / (double)ncol,
                (double)(c + 1) / (double)ncol, top - (double)(r + 1) * rh,
-               top - (double)r * rh, ncol > 1, cs, bx, by);
+               top - (double)r * rh, ncol > 1, cs, (double)w, (double)h, bx,
+               by);
   }
   if (fig->title) {
     plvpor(0.0, 1.0, 0.0, 1.0);

@@ -28,6 +28,9 @@ extern const coning_model coning_model_coning_moments; /* 003 Eqs. 9-21 (6a) */
 extern const coning_model coning_model_precession_damper; /* 003 Eq. 22 (6a) */
 extern const coning_model coning_model_jet_damping; /* 003 Eqs. 23-29 (6a) */
 extern const coning_model coning_model_pam_slag;    /* 003 Eqs. 30-31 (6a) */
+/* spinning projectiles (McCoy, Modern Exterior Ballistics ch. 9-10) */
+extern const coning_model coning_model_projectile_linear; /* ch. 10 */
+extern const coning_model coning_model_projectile_6dof;   /* ch. 9 */
 
 static const coning_model *const models[] = {
     &coning_model_gyrostat, &coning_model_aec_bearing,
@@ -47,7 +50,8 @@ static const coning_model *const models[] = {
     &coning_model_precession_damper, /* 6a */
     &coning_model_jet_damping,       /* 6a */
     &coning_model_pam_slag,          /* 6a */
-    NULL};
+    /* projectiles */
+    &coning_model_projectile_linear, &coning_model_projectile_6dof, NULL};
 
 const coning_model *const *coning_models(void)
 {
