@@ -27,6 +27,7 @@ extern const coning_analysis coning_analysis_missile_stability; /* 6b */
 extern const coning_analysis coning_analysis_roll_resonance;    /* 6b */
 /* spinning projectiles (McCoy, Modern Exterior Ballistics ch. 9-10) */
 extern const coning_analysis coning_analysis_trajectory;
+extern const coning_analysis coning_analysis_projectile_stability;
 
 static const coning_analysis *const analyses[] = {
     &coning_analysis_simulate,
@@ -48,7 +49,7 @@ static const coning_analysis *const analyses[] = {
     &coning_analysis_missile_stability, /* 6b */
     &coning_analysis_roll_resonance,    /* 6b */
     /* projectiles */
-    &coning_analysis_trajectory, NULL};
+    &coning_analysis_projectile_stability, &coning_analysis_trajectory, NULL};
 
 const coning_analysis *const *coning_analyses(void)
 {

@@ -361,8 +361,9 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
   f.title = title;
   f.npanels = 1, f.width = 1000, f.height = 760;
   f.panel[0] = (coning_panel){
-      .title = "stable below 1/S_g = S_d(2 - S_d), with H > 0; above it the "
-               "slow arm (S_d < 1) or the fast arm (S_d > 1) grows",
+      .title =
+          "stable below the parabola, with H > 0; above it the slow (S_d < 1) "
+          "or fast arm grows",
       .xlabel = "dynamic stability factor S_d",
       .ylabel = "1/S_g (gyroscopic)",
       .xmin = xmin,
