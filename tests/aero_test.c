@@ -13,7 +13,7 @@
 
 static coning_table *Tk, *Tc;
 
-static const coning_aero_input none = {NULL, 0, NULL, NULL};
+static const coning_aero_input none = {NULL, 0, NULL, NULL, NULL};
 
 /* the inputs of the published table: body axes, Magnus force sign as the
  * conversion in m107_aero.csv's header (C_Npa = -|CYpa|/2) */
@@ -21,7 +21,7 @@ static double negCY[CONING_TABLE_MAX_ROWS];
 static void khalil_inputs(coning_aero_input in[CONING_AERO_NINPUT])
 {
   for (int k = 0; k < CONING_AERO_NINPUT; k++)
-    in[k] = none, in[k].where = coning_aero_name(k);
+    in[k] = none, in[k].key = coning_aero_name(k);
   const size_t n = Tk->nrows;
   struct {
     int k;
@@ -33,7 +33,8 @@ static void khalil_inputs(coning_aero_input in[CONING_AERO_NINPUT])
   for (size_t j = 0; j < sizeof map / sizeof *map; j++) {
     int c = coning_table_find(Tk, map[j].col);
     CHECK(c > 0, "column %s", map[j].col);
-    in[map[j].k] = (coning_aero_input){Tk->v[c], n, Tk->file, Tk->line};
+    in[map[j].k] =
+        (coning_aero_input){Tk->v[c], n, "parameters.aero", Tk->file, Tk->line};
   }
   int c = coning_table_find(Tk, "CYpa");
   for (size_t i = 0; i < n; i++)
@@ -44,18 +45,19 @@ static void khalil_inputs(coning_aero_input in[CONING_AERO_NINPUT])
 static void converted_inputs(coning_aero_input in[CONING_AERO_NINPUT])
 {
   for (int k = 0; k < CONING_AERO_NINPUT; k++)
-    in[k] = none, in[k].where = coning_aero_name(k);
+    in[k] = none, in[k].key = coning_aero_name(k);
   for (size_t c = 1; c < Tc->ncols; c++) {
     int k = coning_aero_index(Tc->name[c]);
     CHECK(k >= 0, "alias %s", Tc->name[c]);
     if (k >= 0)
-      in[k] = (coning_aero_input){Tc->v[c], Tc->nrows, Tc->file, Tc->line};
+      in[k] = (coning_aero_input){Tc->v[c], Tc->nrows, "parameters.aero",
+                                  Tc->file, Tc->line};
   }
 }
 
-static const coning_aero_opts qd2V = {0.5, 0.0, NAN, 2.05};
-static const coning_aero_opts qdV = {1.0, 0.0, NAN, 2.05};
-static const coning_aero_opts plain = {1.0, 0.0, NAN, NAN};
+static const coning_aero_opts qd2V = {0.5, 0.0, NAN, 2.05, NULL, NULL};
+static const coning_aero_opts qdV = {1.0, 0.0, NAN, 2.05, NULL, NULL};
+static const coning_aero_opts plain = {1.0, 0.0, NAN, NAN, NULL, NULL};
 
 static void test_convert(void)
 {
@@ -150,16 +152,21 @@ static void test_constants(void)
   coning_err err;
   coning_aero_input in[CONING_AERO_NINPUT];
   for (int k = 0; k < CONING_AERO_NINPUT; k++)
-    in[k] = none, in[k].where = coning_aero_name(k);
+    in[k] = none, in[k].key = coning_aero_name(k);
   const double cd = 0.294, cla = 2.453, cma = 3.013, cmq = -9.0, cmad = -3.0,
                cmp = 1.0;
-  in[CONING_AERO_CD0] = (coning_aero_input){&cd, 1, "parameters.C_D0", NULL};
-  in[CONING_AERO_CLA] = (coning_aero_input){&cla, 1, "parameters.C_La", NULL};
-  in[CONING_AERO_CMA] = (coning_aero_input){&cma, 1, "parameters.C_Ma", NULL};
-  in[CONING_AERO_CMQ] = (coning_aero_input){&cmq, 1, "parameters.C_Mq", NULL};
+  in[CONING_AERO_CD0] =
+      (coning_aero_input){&cd, 1, "parameters.C_D0", NULL, NULL};
+  in[CONING_AERO_CLA] =
+      (coning_aero_input){&cla, 1, "parameters.C_La", NULL, NULL};
+  in[CONING_AERO_CMA] =
+      (coning_aero_input){&cma, 1, "parameters.C_Ma", NULL, NULL};
+  in[CONING_AERO_CMQ] =
+      (coning_aero_input){&cmq, 1, "parameters.C_Mq", NULL, NULL};
   in[CONING_AERO_CMAD] =
-      (coning_aero_input){&cmad, 1, "parameters.C_Mad", NULL};
-  in[CONING_AERO_CMPA] = (coning_aero_input){&cmp, 1, "parameters.C_Mpa", NULL};
+      (coning_aero_input){&cmad, 1, "parameters.C_Mad", NULL, NULL};
+  in[CONING_AERO_CMPA] =
+      (coning_aero_input){&cmp, 1, "parameters.C_Mpa", NULL, NULL};
   coning_aero a;
   CHECK_OK(coning_aero_build(&a, 0, NULL, "mach", in, &qd2V, &err), &err);
   CHECK(a.n == 0 && a.ntab == 0 && a.split_damping, "all constant, split");
@@ -200,40 +207,45 @@ static void test_errors(void)
   CHECK(strstr(err.msg, want) != NULL, "line of the cell: %s", err.msg);
   /* a negative constant */
   for (int k = 0; k < CONING_AERO_NINPUT; k++)
-    in[k] = none, in[k].where = coning_aero_name(k);
+    in[k] = none, in[k].key = coning_aero_name(k);
   const double neg = -0.1, one = 1.0;
   for (int k = 0; k < CONING_AERO_NCOEF; k++)
-    in[k] = (coning_aero_input){&one, 1, coning_aero_name(k), NULL};
+    in[k] = (coning_aero_input){&one, 1, coning_aero_name(k), NULL, NULL};
   in[CONING_AERO_CMQ] = in[CONING_AERO_CMAD] = none;
-  in[CONING_AERO_CD0] = (coning_aero_input){&neg, 1, "parameters.C_D0", NULL};
+  in[CONING_AERO_CD0] =
+      (coning_aero_input){&neg, 1, "parameters.C_D0", NULL, NULL};
   CHECK(coning_aero_build(&a, 0, NULL, "mach", in, &qdV, &err) ==
                 CONING_EINPUT &&
             !strcmp(err.msg, "parameters.C_D0: expected a drag or "
                              "axial-force coefficient >= 0, got -0.1"),
         "negative constant: %s", err.msg);
-  in[CONING_AERO_CD0] = (coning_aero_input){&one, 1, "parameters.C_D0", NULL};
-  in[CONING_AERO_CX0] = (coning_aero_input){&one, 1, "parameters.C_X0", NULL};
+  in[CONING_AERO_CD0] =
+      (coning_aero_input){&one, 1, "parameters.C_D0", NULL, NULL};
+  in[CONING_AERO_CX0] =
+      (coning_aero_input){&one, 1, "parameters.C_X0", NULL, NULL};
   CHECK(coning_aero_build(&a, 0, NULL, "mach", in, &qdV, &err) ==
                 CONING_EINPUT &&
             strstr(err.msg, "C_D0 and C_X0") && strstr(err.msg, "give one"),
         "two forms: %s", err.msg);
   in[CONING_AERO_CX0] = none;
   in[CONING_AERO_CMPA] = none;
-  in[CONING_AERO_CMPA].where = "parameters.C_Mpa";
+  in[CONING_AERO_CMPA].key = "parameters.C_Mpa";
   CHECK(coning_aero_build(&a, 0, NULL, "mach", in, &qdV, &err) ==
                 CONING_EINPUT &&
             strstr(err.msg, "parameters.C_Mpa: missing: expected the Magnus "
                             "moment C_Mpa"),
         "missing: %s", err.msg);
-  in[CONING_AERO_CMPA] = (coning_aero_input){&one, 1, "C_Mpa", NULL};
+  in[CONING_AERO_CMPA] = (coning_aero_input){&one, 1, "C_Mpa", NULL, NULL};
   in[CONING_AERO_CMQ_MAD] = none;
-  in[CONING_AERO_CMAD] = (coning_aero_input){&one, 1, "parameters.C_Mad", NULL};
+  in[CONING_AERO_CMAD] =
+      (coning_aero_input){&one, 1, "parameters.C_Mad", NULL, NULL};
   CHECK(coning_aero_build(&a, 0, NULL, "mach", in, &qdV, &err) ==
                 CONING_EINPUT &&
             strstr(err.msg, "C_Mad without C_Mq"),
         "C_Mad alone: %s", err.msg);
   in[CONING_AERO_CMAD] = none;
-  in[CONING_AERO_CMQ_MAD] = (coning_aero_input){&one, 1, "C_Mq_Mad", NULL};
+  in[CONING_AERO_CMQ_MAD] =
+      (coning_aero_input){&one, 1, "C_Mq_Mad", NULL, NULL};
   /* Mach knots and counts */
   const double mk[] = {0.8, 0.9, 0.9, 1.0}, v4[] = {1, 2, 3, 4},
                v3[] = {1, 2, 3};
@@ -243,13 +255,15 @@ static void test_errors(void)
                             "column must be strictly increasing"),
         "Mach not increasing: %s", err.msg);
   const double mk3[] = {0.8, 0.9, 1.0};
-  in[CONING_AERO_CLA] = (coning_aero_input){v4, 4, "parameters.C_La", NULL};
+  in[CONING_AERO_CLA] =
+      (coning_aero_input){v4, 4, "parameters.C_La", NULL, NULL};
   CHECK(coning_aero_build(&a, 3, mk3, "parameters.mach", in, &qdV, &err) ==
                 CONING_EINPUT &&
             strstr(err.msg, "parameters.C_La: 4 values, expected 1 (a "
                             "constant) or 3"),
         "count: %s", err.msg);
-  in[CONING_AERO_CLA] = (coning_aero_input){v3, 3, "parameters.C_La", NULL};
+  in[CONING_AERO_CLA] =
+      (coning_aero_input){v3, 3, "parameters.C_La", NULL, NULL};
   CHECK_OK(coning_aero_build(&a, 3, mk3, "parameters.mach", in, &plain, &err),
            &err);
   CHECK(a.ntab == 1 && a.col[CONING_AERO_CLA] == 0 && a.mach_hi == 1.0,
@@ -261,7 +275,8 @@ static void test_errors(void)
             strstr(err.msg, "mach_hold_above: 0.95 lies inside the table"),
         "hold inside: %s", err.msg);
   const double inf = INFINITY;
-  in[CONING_AERO_CLP] = (coning_aero_input){&inf, 1, "parameters.C_lp", NULL};
+  in[CONING_AERO_CLP] =
+      (coning_aero_input){&inf, 1, "parameters.C_lp", NULL, NULL};
   CHECK(coning_aero_build(&a, 3, mk3, "parameters.mach", in, &qdV, &err) ==
                 CONING_EINPUT &&
             strstr(err.msg, "C_lp: expected a finite value"),

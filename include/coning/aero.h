@@ -80,13 +80,15 @@ typedef struct {
 } coning_aero;
 
 /* One input: n = 0 absent, n = 1 a constant, else n values at the knots.
- * where names it in messages ("parameters.C_D0", or the table's file with
- * line[] the source line of each knot). */
+ * key is the deck key an error about it names ("parameters.C_D0", or
+ * "parameters.aero" for a table column); where, if not NULL, the file it
+ * came from, with line[] the source line of each knot. */
 typedef struct {
   const double *v;
   size_t n;
-  const char *where;
-  const int *line; /* per knot, or NULL */
+  const char *key;
+  const char *where; /* a table's file, or NULL (the deck) */
+  const int *line;   /* per knot, or NULL */
 } coning_aero_input;
 
 typedef struct {
@@ -94,6 +96,7 @@ typedef struct {
   double dx_cal;      /* (x_cg - x_ref)/d, calibres (0: no transfer) */
   double hold_below;  /* Mach down to which the first row is held (NAN none) */
   double hold_above;  /* Mach up to which the last row is held (NAN none) */
+  const char *key_hold_below, *key_hold_above; /* their deck keys */
 } coning_aero_opts;
 
 /* Build the set from the inputs on nmach knots (nmach 0 if every input is
@@ -102,9 +105,9 @@ typedef struct {
  * damping sum and its parts), a missing required coefficient (C_D0, C_La,
  * C_Ma, pitch damping, C_Mpa; C_Dd2, C_Npa, C_lp default to 0), a count
  * that is neither 1 nor nmach, Mach knots not strictly increasing, holds
- * inside the table. */
+ * inside the table. Errors name the input's key (coning_errk). */
 int coning_aero_build(coning_aero *a, size_t nmach, const double *mach,
-                      const char *mach_where,
+                      const char *mach_key,
                       const coning_aero_input in[CONING_AERO_NINPUT],
                       const coning_aero_opts *o, coning_err *err);
 

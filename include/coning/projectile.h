@@ -173,21 +173,21 @@ typedef struct {
   int stable;
   /* projectile_6dof */
   double mach0, rho0, a0;
-  /* owned by derive() until the per-run workspace contract lands */
-  coning_projectile_ws *ws;
 } coning_projectile_params;
 
 /* The shared part of both models' derive(): vehicle, spin at speed V_spin,
- * the coefficient set (reading the table), the atmosphere and the
- * workspace. Messages start with the deck key ("parameters.aero: ..."). */
+ * the coefficient set (the table is read and copied into the parameters:
+ * a few kB, so a copy of the parameters is a complete clone and needs no
+ * store), the atmosphere. Errors name the deck key (err->key). */
 int coning_projectile_setup(coning_projectile_params *p, double V_spin,
                             coning_err *err);
-void coning_projectile_release(void *p);
 
-/* Workspace: interpolants of the parameters' tables. */
-coning_projectile_ws *
-coning_projectile_ws_alloc(const coning_projectile_params *p, coning_err *err);
-void coning_projectile_ws_free(coning_projectile_ws *w);
+/* The model hooks for the workspace: interpolants of the parameters'
+ * tables (read-only in use) and the record of a query outside them
+ * (cleared by reset at t0). */
+void *coning_projectile_ws_alloc(const void *p, coning_err *err);
+void coning_projectile_ws_free(void *w);
+void coning_projectile_ws_reset(const void *p, void *w, double t0);
 
 /* Coefficients and air at a state: altitude z (m), speed v (m/s). Returns
  * CONING_OK, or CONING_EINPUT (1: Mach outside the table, 2: altitude
@@ -206,7 +206,8 @@ void coning_projectile_range_msg(const coning_projectile_params *p, int which,
 /* Local linear theory along a 6-DOF state y: S_g, S_d, margin, the exact
  * arms per second, the yaw of repose. Used by the outputs. */
 void coning_projectile_local(const coning_projectile_params *p,
-                             const double y[], double out[CONING_P6_NOUT]);
+                             const coning_projectile_ws *ws, const double y[],
+                             double out[CONING_P6_NOUT]);
 
 extern const coning_model coning_model_projectile_linear;
 extern const coning_model coning_model_projectile_6dof;

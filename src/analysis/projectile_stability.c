@@ -115,6 +115,7 @@ static int crossings(gfun *g, const double *x, size_t n, double out[2])
 
 typedef struct {
   const coning_projectile_params *p;
+  void *ws; /* the integrator's model workspace */
   coning_csv *csv;
   coning_err *err;
   double out[7], row[8];
@@ -132,7 +133,7 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   const coning_projectile_params *p = x->p;
   const coning_model *m = &coning_model_projectile_linear;
   (void)dim;
-  m->output(t, y, p, x->out);
+  m->output(t, y, p, x->ws, x->out);
   x->max_err = fmax(x->max_err, x->out[5]);
   if (x->out[2] > x->max_yaw) x->max_yaw = x->out[2], x->t_max_yaw = t;
   if (x->csv) {
@@ -162,7 +163,7 @@ static int simulate(coning_job *job, const pstab_settings *s, coning_err *err)
 {
   const coning_case *c = job->c;
   const coning_model *m = c->model;
-  coning_projectile_params *p = c->p;
+  const coning_projectile_params *p = c->p;
   coning_summary *S = job->summary;
   coning_integ_opts o;
   coning_run_settings_opts(&s->run, &o);
@@ -175,6 +176,7 @@ static int simulate(coning_job *job, const pstab_settings *s, coning_err *err)
   int rc = CONING_OK;
   coning_integ *w = coning_integ_alloc(m, p, &o, err);
   if (!w) return err->code;
+  x.ws = coning_integ_ws(w);
   if (job->out) {
     const char *names[8], *units[8];
     names[0] = "t", units[0] = "s";

@@ -87,6 +87,7 @@ enum { PLOT_CAP = 1 << 17 };
 
 typedef struct {
   const coning_projectile_params *p;
+  coning_projectile_ws *ws; /* the integrator's model workspace */
   const traj_settings *s;
   coning_csv *csv;
   coning_err *err;
@@ -198,7 +199,7 @@ static int sample(double t, const double y[], size_t dim, void *vc)
       return CONING_STOP;
     }
   }
-  coning_model_projectile_6dof.output(t, y, p, x->out);
+  coning_model_projectile_6dof.output(t, y, p, x->ws, x->out);
   keep(x, t);
   if (write_row(x, t)) return -1;
   x->t_prev = t;
@@ -491,7 +492,7 @@ static int traj_run(coning_job *job, coning_err *err)
 {
   const coning_case *c = job->c;
   const traj_settings *s = c->s;
-  coning_projectile_params *p = c->p;
+  const coning_projectile_params *p = c->p;
   const coning_model *m = c->model;
   coning_summary *S = job->summary;
   traj_ctx x;
@@ -505,6 +506,7 @@ static int traj_run(coning_job *job, coning_err *err)
   coning_run_settings_opts(&s->run, &o);
   coning_integ *w = coning_integ_alloc(m, p, &o, err);
   if (!w) return err->code;
+  x.ws = coning_integ_ws(w);
   if (job->out) {
     const char *names[1 + CONING_P6_NOUT], *units[1 + CONING_P6_NOUT];
     names[0] = "t", units[0] = "s";
@@ -523,7 +525,6 @@ static int traj_run(coning_job *job, coning_err *err)
   }
   double y0[CONING_P6_NSTATE], y1[CONING_P6_NSTATE], ye[CONING_P6_NSTATE];
   if ((rc = m->init(p, y0, err))) goto out;
-  p->ws->oor = 0;
   coning_integ_stats st;
   coning_err ierr;
   coning_err_clear(&ierr);
@@ -538,39 +539,39 @@ static int traj_run(coning_job *job, coning_err *err)
     const double dt = s->run.dt_out > 0 ? s->run.dt_out : st.h;
     irc = find_end(c, s, &x, dt, &t_end, ye, &nfev, &ierr);
     if (!irc) {
-      coning_model_projectile_6dof.output(t_end, ye, p, x.out);
+      coning_model_projectile_6dof.output(t_end, ye, p, x.ws, x.out);
       keep(&x, t_end);
       write_row(&x, t_end);
       ended = x.cross;
     }
   } else if (!irc) {
-    coning_model_projectile_6dof.output(t_end, ye, p, x.out);
+    coning_model_projectile_6dof.output(t_end, ye, p, x.ws, x.out);
     coning_summary_result_text(
         S, "end_note",
         "t_end reached before the impact (or range_max): raise run.t_end");
   }
-  if (irc && p->ws->oor) {
+  if (irc && x.ws->oor) {
     /* the flight left a table: an input error, with the Mach (or altitude)
      * reached and what was computed kept */
     char where[700], buf[800];
     const int file = p->aero_file[0] && strcmp(p->aero_file, "none");
     coning_deck_where_path(c->deck,
-                           p->ws->oor == 2 ? "parameters.atmosphere"
-                           : file          ? "parameters.aero"
-                                           : "parameters.mach",
+                           x.ws->oor == 2 ? "parameters.atmosphere"
+                           : file         ? "parameters.aero"
+                                          : "parameters.mach",
                            where, sizeof where);
-    coning_projectile_range_msg(p, p->ws->oor, p->ws->oor_value, st.t, buf,
+    coning_projectile_range_msg(p, x.ws->oor, x.ws->oor_value, st.t, buf,
                                 sizeof buf);
     coning_errf(&ierr, CONING_EINPUT,
                 "%s: %s: %s (trajectory kept to t = %.6g s)", where,
-                p->ws->oor == 2 ? "parameters.atmosphere"
-                : file          ? "parameters.aero"
-                                : "parameters.mach",
+                x.ws->oor == 2 ? "parameters.atmosphere"
+                : file         ? "parameters.aero"
+                               : "parameters.mach",
                 buf, st.t);
     irc = CONING_EINPUT;
   }
   if (irc && x.have_prev) {
-    coning_model_projectile_6dof.output(x.t_prev, x.y_prev, p, x.out);
+    coning_model_projectile_6dof.output(x.t_prev, x.y_prev, p, x.ws, x.out);
     t_end = x.t_prev;
   }
   results(S, &x, x.out, t_end, ended, p);

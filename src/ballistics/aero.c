@@ -4,6 +4,7 @@
  * evaluation through the table interpolant. Conventions: coning/aero.h and
  * docs/projectile.md section 2. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include "coning/aero.h"
 
@@ -57,57 +58,73 @@ static double at(const coning_aero_input *in, size_t i)
   return in->n == 1 ? in->v[0] : in->v[i];
 }
 
+/* where an input came from, for messages: its file or its key */
+static const char *src(const coning_aero_input *in)
+{
+  return in->where ? in->where : in->key;
+}
+
 static int where_row(const coning_aero_input *in, size_t i, int k, double mach,
                      coning_err *err, const char *what, double v)
 {
-  if (in->line && in->n > 1)
-    return coning_errf(err, CONING_EINPUT, "%s:%d: %s: %s, got %g (Mach %g)",
-                       in->where, in->line[i], names[k], what, v, mach);
-  if (in->n > 1)
-    return coning_errf(err, CONING_EINPUT, "%s[%zu]: %s, got %g (Mach %g)",
-                       in->where, i, what, v, mach);
-  return coning_errf(err, CONING_EINPUT, "%s: %s, got %g", in->where, what, v);
+  int rc;
+  if (in->where && in->line && in->n > 1) {
+    rc = coning_errk(err, CONING_EINPUT, in->key,
+                     "%s:%d: %s: %s, got %g (Mach %g)", in->where, in->line[i],
+                     names[k], what, v, mach);
+  } else if (in->n > 1) {
+    char k2[300];
+    snprintf(k2, sizeof k2, "%s[%zu]", in->key, i);
+    rc = coning_errk(err, CONING_EINPUT, k2, "%s, got %g (Mach %g)", what, v,
+                     mach);
+  } else {
+    rc = coning_errk(err, CONING_EINPUT, in->key, "%s, got %g", what, v);
+  }
+  coning_err_set_expected(err, "%s", what + strlen("expected "));
+  return rc;
 }
 
 static int one_form(const coning_aero_input in[], int a, int b, coning_err *err)
 {
   if (in[a].n && in[b].n)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: %s and %s (%s) describe the same force: give one",
-                       in[b].where, names[a], names[b], in[a].where);
+    return coning_errk(err, CONING_EINPUT, in[b].key,
+                       "%s and %s (%s) describe the same force: give one",
+                       names[a], names[b], src(&in[a]));
   return CONING_OK;
 }
 
 int coning_aero_build(coning_aero *a, size_t nmach, const double *mach,
-                      const char *mach_where,
+                      const char *mach_key,
                       const coning_aero_input in[CONING_AERO_NINPUT],
                       const coning_aero_opts *o, coning_err *err)
 {
   memset(a, 0, sizeof *a);
   int rc;
   if (nmach > CONING_AERO_MAX_ROWS)
-    return coning_errf(err, CONING_EINPUT, "%s: %zu Mach knots, at most %d",
-                       mach_where, nmach, CONING_AERO_MAX_ROWS);
+    return coning_errk(err, CONING_EINPUT, mach_key,
+                       "%zu Mach knots, at most %d", nmach,
+                       CONING_AERO_MAX_ROWS);
   for (size_t i = 0; i < nmach; i++) {
+    char k2[300];
+    snprintf(k2, sizeof k2, "%s[%zu]", mach_key, i);
     if (!isfinite(mach[i]) || !(mach[i] >= 0.0))
-      return coning_errf(err, CONING_EINPUT,
-                         "%s[%zu]: expected a Mach number >= 0, got %g",
-                         mach_where, i, mach[i]);
+      return coning_errk(err, CONING_EINPUT, k2,
+                         "expected a Mach number >= 0, got %g", mach[i]);
     if (i > 0 && !(mach[i] > mach[i - 1]))
-      return coning_errf(err, CONING_EINPUT,
-                         "%s[%zu]: Mach %g after %g: the Mach column must be "
-                         "strictly increasing",
-                         mach_where, i, mach[i], mach[i - 1]);
+      return coning_errk(err, CONING_EINPUT, k2,
+                         "Mach %g after %g: the Mach column must be strictly "
+                         "increasing",
+                         mach[i], mach[i - 1]);
   }
   size_t ntabin = 0;
   for (int k = 0; k < CONING_AERO_NINPUT; k++) {
     const coning_aero_input *x = &in[k];
     if (x->n == 0) continue;
     if (x->n != 1 && x->n != nmach)
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: %zu values, expected 1 (a constant) or %zu (one "
+      return coning_errk(err, CONING_EINPUT, x->key,
+                         "%zu values, expected 1 (a constant) or %zu (one "
                          "per Mach knot of %s)",
-                         x->where, x->n, nmach, mach_where);
+                         x->n, nmach, mach_key);
     a->given[k] = x->n == 1 ? 1 : 2;
     ntabin += x->n > 1;
     for (size_t i = 0; i < x->n; i++) {
@@ -130,22 +147,20 @@ int coning_aero_build(coning_aero *a, size_t nmach, const double *mach,
   const int body =
       in[CONING_AERO_CX0].n || in[CONING_AERO_CNA].n || in[CONING_AERO_CX2].n;
   if (body && (!in[CONING_AERO_CX0].n || !in[CONING_AERO_CNA].n))
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: body-axis coefficients need both C_X0 (axial) and "
-                       "C_Na (normal-force slope)",
-                       in[CONING_AERO_CX0].n   ? in[CONING_AERO_CX0].where
-                       : in[CONING_AERO_CNA].n ? in[CONING_AERO_CNA].where
-                                               : in[CONING_AERO_CX2].where);
+    return coning_errk(err, CONING_EINPUT,
+                       in[CONING_AERO_CX0].n   ? in[CONING_AERO_CX0].key
+                       : in[CONING_AERO_CNA].n ? in[CONING_AERO_CNA].key
+                                               : in[CONING_AERO_CX2].key,
+                       "body-axis coefficients need both C_X0 (axial) and "
+                       "C_Na (normal-force slope)");
   if (body && in[CONING_AERO_CDD2].n)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: C_Dd2 with body-axis C_X0, C_Na: give the yaw "
-                       "term as C_X2",
-                       in[CONING_AERO_CDD2].where);
+    return coning_errk(err, CONING_EINPUT, in[CONING_AERO_CDD2].key,
+                       "C_Dd2 with body-axis C_X0, C_Na: give the yaw term as "
+                       "C_X2");
   if (in[CONING_AERO_CMAD].n && !in[CONING_AERO_CMQ].n)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: C_Mad without C_Mq: give C_Mq too, or the sum "
-                       "C_Mq_Mad",
-                       in[CONING_AERO_CMAD].where);
+    return coning_errk(err, CONING_EINPUT, in[CONING_AERO_CMAD].key,
+                       "C_Mad without C_Mq: give C_Mq too, or the sum "
+                       "C_Mq_Mad");
   static const struct {
     int k, alt;
     const char *what;
@@ -158,21 +173,25 @@ int coning_aero_build(coning_aero *a, size_t nmach, const double *mach,
       {CONING_AERO_CMPA, -1, "Magnus moment C_Mpa"}};
   for (size_t j = 0; j < sizeof need / sizeof *need; j++)
     if (!in[need[j].k].n && !(need[j].alt >= 0 && in[need[j].alt].n))
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: missing: expected the %s, as a constant or a "
+      return coning_errk(err, CONING_EINPUT, in[need[j].k].key,
+                         "missing: expected the %s, as a constant or a "
                          "column of the table",
-                         in[need[j].k].where, need[j].what);
+                         need[j].what);
   double hb = o->hold_below, ha = o->hold_above;
   if (nmach && ntabin) {
     if (!isnan(hb) && !(hb <= mach[0]))
-      return coning_errf(err, CONING_EINPUT,
-                         "mach_hold_below: %g lies inside the table (first "
-                         "Mach %g): a hold extends the table downwards",
+      return coning_errk(err, CONING_EINPUT,
+                         o->key_hold_below ? o->key_hold_below
+                                           : "mach_hold_below",
+                         "%g lies inside the table (first Mach %g): a hold "
+                         "extends the table downwards",
                          hb, mach[0]);
     if (!isnan(ha) && !(ha >= mach[nmach - 1]))
-      return coning_errf(err, CONING_EINPUT,
-                         "mach_hold_above: %g lies inside the table (last "
-                         "Mach %g): a hold extends the table upwards",
+      return coning_errk(err, CONING_EINPUT,
+                         o->key_hold_above ? o->key_hold_above
+                                           : "mach_hold_above",
+                         "%g lies inside the table (last Mach %g): a hold "
+                         "extends the table upwards",
                          ha, mach[nmach - 1]);
   }
 

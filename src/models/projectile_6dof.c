@@ -57,27 +57,32 @@ static size_t dim(const void *p)
   return CONING_P6_NSTATE;
 }
 
-static int derive(void *vp, coning_err *err)
+static int derive(void *vp, const coning_derive_ctx *ctx, coning_err *err)
 {
   PRJ *p = vp;
   int rc;
+  (void)ctx; /* the tables are CSV in SI: no units system, no store */
   if ((rc = coning_projectile_setup(p, p->V0, err))) return rc;
   if (!given(p->z_ground)) p->z_ground = p->z0;
   /* the muzzle must lie inside the tables: "Mach reached at t = 0" */
+  coning_projectile_ws *w = coning_projectile_ws_alloc(p, err);
+  if (!w) return err->code;
   coning_air air;
   double c[CONING_AERO_NCOEF];
   int which;
-  if (coning_projectile_aero_at(p, p->ws, p->z0, p->V0, &air, &p->mach0, c,
-                                &which)) {
+  rc =
+      coning_projectile_aero_at(p, w, p->z0, p->V0, &air, &p->mach0, c, &which);
+  coning_projectile_ws_free(w);
+  if (rc) {
     char buf[700];
     coning_projectile_range_msg(p, which, which == 1 ? p->mach0 : p->z0, 0.0,
                                 buf, sizeof buf);
     const int file = p->aero_file[0] && strcmp(p->aero_file, "none");
-    return coning_errf(err, CONING_EINPUT, "%s: %s",
+    return coning_errk(err, CONING_EINPUT,
                        which == 2 ? "parameters.altitude0"
                        : file     ? "parameters.aero"
                                   : "parameters.mach",
-                       buf);
+                       "%s", buf);
   }
   p->rho0 = air.rho;
   p->a0 = air.a;
@@ -115,10 +120,11 @@ static int init(const void *vp, double y0[], coning_err *err)
   return CONING_OK;
 }
 
-static int rhs(double t, const double y[], double dydt[], void *vp)
+static int rhs(double t, const double y[], double dydt[], const void *vp,
+               void *vws)
 {
   const PRJ *p = vp;
-  coning_projectile_ws *ws = p->ws;
+  coning_projectile_ws *ws = vws;
   const double *V = &y[CONING_P6_VX], *h = &y[CONING_P6_HX];
   /* the axis renormalised here, not in the state (the RHS stays pure) */
   const double en = sqrt(dot3(&y[CONING_P6_EX], &y[CONING_P6_EX]));
@@ -185,10 +191,11 @@ static int rhs(double t, const double y[], double dydt[], void *vp)
   return GSL_SUCCESS;
 }
 
-static void output(double t, const double y[], const void *vp, double out[])
+static void output(double t, const double y[], const void *vp, void *ws,
+                   double out[])
 {
   (void)t;
-  coning_projectile_local(vp, y, out);
+  coning_projectile_local(vp, ws, y, out);
 }
 
 static const char *state_name(const void *p, size_t i)
@@ -286,7 +293,9 @@ const coning_model coning_model_projectile_6dof = {
     .params_size = sizeof(PRJ),
     .dim = dim,
     .derive = derive,
-    .release = coning_projectile_release,
+    .ws_alloc = coning_projectile_ws_alloc,
+    .ws_free = coning_projectile_ws_free,
+    .reset = coning_projectile_ws_reset,
     .init = init,
     .rhs = rhs,
     .jac = NULL,

@@ -53,8 +53,8 @@ static int parse_map(const char *spec, const coning_table *t, colmap *m,
     const char *eq = memchr(s, '=', (size_t)(e - s));
     char a[64], b[64];
     if (!eq || eq - s >= (long)sizeof a || e - eq - 1 >= (long)sizeof b)
-      return coning_errf(err, CONING_EINPUT,
-                         "parameters.aero_columns: expected \"coefficient="
+      return coning_errk(err, CONING_EINPUT, "parameters.aero_columns",
+                         "expected \"coefficient="
                          "column\" pairs separated by commas, got \"%.*s\"",
                          (int)(e - s), s);
     snprintf(a, sizeof a, "%.*s", (int)(eq - s), s);
@@ -70,20 +70,20 @@ static int parse_map(const char *spec, const coning_table *t, colmap *m,
     if (*bb == '-') sg = -1.0, bb++;
     const int k = coning_aero_index(a);
     if (k < 0 || strcmp(coning_aero_name(k), a))
-      return coning_errf(err, CONING_EINPUT,
-                         "parameters.aero_columns: \"%s\" is not a coefficient "
+      return coning_errk(err, CONING_EINPUT, "parameters.aero_columns",
+                         "\"%s\" is not a coefficient "
                          "name (expected C_D0, C_Dd2, C_La, C_Ma, C_Mq_Mad, "
                          "C_Mq, C_Mad, C_Mpa, C_Npa, C_lp, C_X0, C_X2 or C_Na)",
                          a);
     const int c = coning_table_find(t, bb);
     if (c <= 0)
-      return coning_errf(err, CONING_EINPUT,
-                         "parameters.aero_columns: %s=%s: %s has no column "
+      return coning_errk(err, CONING_EINPUT, "parameters.aero_columns",
+                         "%s=%s: %s has no column "
                          "\"%s\"",
                          a, bb, t->file, bb);
     if (m->col[k] >= 0)
-      return coning_errf(err, CONING_EINPUT,
-                         "parameters.aero_columns: %s mapped twice", a);
+      return coning_errk(err, CONING_EINPUT, "parameters.aero_columns",
+                         "%s mapped twice", a);
     m->col[k] = c, m->sign[k] = sg;
     s = e;
   }
@@ -97,8 +97,8 @@ static int parse_map(const char *spec, const coning_table *t, colmap *m,
     const int k = coning_aero_index(t->name[c]);
     if (k < 0) {
       if (m->explicit_map) continue;
-      return coning_errf(err, CONING_EINPUT,
-                         "parameters.aero: %s:%d:%d: unknown column \"%s\" "
+      return coning_errk(err, CONING_EINPUT, "parameters.aero",
+                         "%s:%d:%d: unknown column \"%s\" "
                          "(expected mach, then C_D0, C_Dd2, C_La, C_Ma, "
                          "C_Mq_Mad, C_Mq, C_Mad, C_Mpa, C_Npa, C_lp, C_X0, "
                          "C_X2, C_Na or an alias; or name it in "
@@ -106,8 +106,8 @@ static int parse_map(const char *spec, const coning_table *t, colmap *m,
                          t->file, t->header_line, t->name_col[c], t->name[c]);
     }
     if (m->col[k] >= 0)
-      return coning_errf(err, CONING_EINPUT,
-                         "parameters.aero: %s:%d:%d: column \"%s\" is %s "
+      return coning_errk(err, CONING_EINPUT, "parameters.aero",
+                         "%s:%d:%d: column \"%s\" is %s "
                          "again (already column \"%s\")",
                          t->file, t->header_line, t->name_col[c], t->name[c],
                          coning_aero_name(k), t->name[m->col[k]]);
@@ -116,9 +116,9 @@ static int parse_map(const char *spec, const coning_table *t, colmap *m,
   return CONING_OK;
 }
 
-coning_projectile_ws *
-coning_projectile_ws_alloc(const coning_projectile_params *p, coning_err *err)
+void *coning_projectile_ws_alloc(const void *vp, coning_err *err)
 {
+  const coning_projectile_params *p = vp;
   coning_projectile_ws *w = calloc(1, sizeof *w);
   if (!w) {
     coning_errf(err, CONING_ENOMEM, "out of memory");
@@ -137,19 +137,21 @@ fail:
   return NULL;
 }
 
-void coning_projectile_ws_free(coning_projectile_ws *w)
+void coning_projectile_ws_free(void *vw)
 {
+  coning_projectile_ws *w = vw;
   if (!w) return;
   coning_interp_free(w->aero);
   coning_interp_free(w->atmos);
   free(w);
 }
 
-void coning_projectile_release(void *vp)
+void coning_projectile_ws_reset(const void *p, void *vw, double t0)
 {
-  coning_projectile_params *p = vp;
-  coning_projectile_ws_free(p->ws);
-  p->ws = NULL;
+  coning_projectile_ws *w = vw;
+  (void)p, (void)t0;
+  w->oor = 0;
+  w->oor_t = w->oor_value = NAN;
 }
 
 static int setup_aero(coning_projectile_params *p, coning_err *err)
@@ -159,13 +161,13 @@ static int setup_aero(coning_projectile_params *p, coning_err *err)
   int any_rate = 0;
   for (int k = 0; k < CONING_AERO_NINPUT; k++) {
     snprintf(where[k], sizeof where[k], "parameters.%s", coning_aero_name(k));
-    in[k] = (coning_aero_input){p->cin[k], p->ncin[k], where[k], NULL};
+    in[k] = (coning_aero_input){p->cin[k], p->ncin[k], where[k], NULL, NULL};
     any_rate |= p->ncin[k] && coning_aero_is_rate(k);
   }
   coning_table *t = NULL;
   const double *mach = p->mach_in;
   size_t nmach = p->nmach_in;
-  char mwhere[1100] = "parameters.mach";
+  const char *mkey = "parameters.mach";
   int rc = CONING_OK;
   double negated[CONING_AERO_NINPUT][CONING_TABLE_MAX_ROWS];
   if (!is_none(p->aero_file, "none")) {
@@ -173,27 +175,28 @@ static int setup_aero(coning_projectile_params *p, coning_err *err)
       return coning_errf(err, CONING_ENOMEM, "out of memory");
     if ((rc = coning_table_read(t, p->aero_file, err))) {
       coning_err_prefix(err, "parameters.aero: ");
+      coning_err_set_key(err, "parameters.aero");
       goto out;
     }
     if (strcmp(t->name[0], "mach") && strcmp(t->name[0], "Mach") &&
         strcmp(t->name[0], "M")) {
-      rc = coning_errf(err, CONING_EINPUT,
-                       "parameters.aero: %s:%d:1: expected the first column "
+      rc = coning_errk(err, CONING_EINPUT, "parameters.aero",
+                       "%s:%d:1: expected the first column "
                        "to be the Mach number (named mach), got \"%s\"",
                        t->file, t->header_line, t->name[0]);
       goto out;
     }
     if (p->nmach_in) {
-      rc = coning_errf(err, CONING_EINPUT,
-                       "parameters.mach: Mach knots in the deck and the "
+      rc = coning_errk(err, CONING_EINPUT, "parameters.mach",
+                       "Mach knots in the deck and the "
                        "table %s: give the coefficients in one place",
                        t->file);
       goto out;
     }
     if (t->nrows > CONING_AERO_MAX_ROWS) {
-      rc = coning_errf(err, CONING_EINPUT,
-                       "parameters.aero: %s: %zu rows, at most %d", t->file,
-                       t->nrows, CONING_AERO_MAX_ROWS);
+      rc = coning_errk(err, CONING_EINPUT, "parameters.aero",
+                       "%s: %zu rows, at most %d", t->file, t->nrows,
+                       CONING_AERO_MAX_ROWS);
       goto out;
     }
     colmap m;
@@ -201,10 +204,9 @@ static int setup_aero(coning_projectile_params *p, coning_err *err)
     for (int k = 0; k < CONING_AERO_NINPUT; k++) {
       if (m.col[k] < 0) continue;
       if (p->ncin[k]) {
-        rc = coning_errf(err, CONING_EINPUT,
-                         "parameters.%s: also column \"%s\" of %s: give it "
-                         "once",
-                         coning_aero_name(k), t->name[m.col[k]], t->file);
+        rc = coning_errk(err, CONING_EINPUT, where[k],
+                         "also column \"%s\" of %s: give it once",
+                         t->name[m.col[k]], t->file);
         goto out;
       }
       const double *v = t->v[m.col[k]];
@@ -213,45 +215,51 @@ static int setup_aero(coning_projectile_params *p, coning_err *err)
           negated[k][i] = -v[i];
         v = negated[k];
       }
-      in[k] = (coning_aero_input){v, t->nrows, t->file, t->line};
+      in[k] =
+          (coning_aero_input){v, t->nrows, "parameters.aero", t->file, t->line};
       any_rate |= coning_aero_is_rate(k);
     }
     mach = t->v[0];
     nmach = t->nrows;
-    snprintf(mwhere, sizeof mwhere, "%s column %s", t->file, t->name[0]);
+    mkey = "parameters.aero";
   } else if (p->aero_columns[0]) {
-    rc = coning_errf(err, CONING_EINPUT,
-                     "parameters.aero_columns: names columns of a table, but "
+    rc = coning_errk(err, CONING_EINPUT, "parameters.aero_columns",
+                     "names columns of a table, but "
                      "parameters.aero is none");
     goto out;
   }
   p->rate_factor = rate_factor(p->rate_convention);
   if (p->rate_convention[0] && p->rate_factor == 0.0) {
-    rc = coning_errf(err, CONING_EINPUT,
-                     "parameters.rate_convention: expected qd/V (McCoy, BRL) "
+    rc = coning_errk(err, CONING_EINPUT, "parameters.rate_convention",
+                     "expected qd/V (McCoy, BRL) "
                      "or qd/2V (NACA, seed 003, PRODAS-type decks), got %s",
                      p->rate_convention);
     goto out;
   }
   if (any_rate && p->rate_factor == 0.0) {
-    rc = coning_errf(err, CONING_EINPUT,
-                     "parameters.rate_convention: missing: the rate "
+    rc = coning_errk(err, CONING_EINPUT, "parameters.rate_convention",
+                     "missing: the rate "
                      "coefficients (C_Mq_Mad, C_Mq, C_Mad, C_Mpa, C_Npa, "
                      "C_lp) need their normalisation: qd/V (McCoy, BRL) or "
                      "qd/2V (NACA, seed 003, PRODAS-type decks)");
     goto out;
   }
   if (p->rate_factor == 0.0) p->rate_factor = 1.0;
-  coning_aero_opts o = {p->rate_factor, 0.0, p->hold_below, p->hold_above};
+  coning_aero_opts o = {p->rate_factor,
+                        0.0,
+                        p->hold_below,
+                        p->hold_above,
+                        "parameters.mach_hold_below",
+                        "parameters.mach_hold_above"};
   if (given(p->x_cg) && given(p->x_ref)) o.dx_cal = (p->x_cg - p->x_ref) / p->d;
-  if ((rc = coning_aero_build(&p->aero, nmach, mach, mwhere, in, &o, err)))
+  if ((rc = coning_aero_build(&p->aero, nmach, mach, mkey, in, &o, err)))
     goto out;
   if (!p->aero.n && (given(p->hold_below) || given(p->hold_above))) {
-    rc = coning_errf(err, CONING_EINPUT,
-                     "parameters.%s: a hold extends a Mach table, and every "
-                     "coefficient is a constant",
-                     given(p->hold_below) ? "mach_hold_below"
-                                          : "mach_hold_above");
+    rc = coning_errk(err, CONING_EINPUT,
+                     given(p->hold_below) ? "parameters.mach_hold_below"
+                                          : "parameters.mach_hold_above",
+                     "a hold extends a Mach table, and every coefficient is "
+                     "a constant");
     goto out;
   }
 out:
@@ -269,7 +277,10 @@ static int setup_atmosphere(coning_projectile_params *p, coning_err *err)
   if (!t) return coning_errf(err, CONING_ENOMEM, "out of memory");
   int rc = coning_table_read(t, p->atmosphere, err);
   if (!rc) rc = coning_atmos_from_table(&p->atm, t, err);
-  if (rc) coning_err_prefix(err, "parameters.atmosphere: ");
+  if (rc) {
+    coning_err_prefix(err, "parameters.atmosphere: ");
+    coning_err_set_key(err, "parameters.atmosphere");
+  }
   free(t);
   return rc;
 }
@@ -278,49 +289,46 @@ int coning_projectile_setup(coning_projectile_params *p, double V_spin,
                             coning_err *err)
 {
   int rc;
-  coning_projectile_ws_free(p->ws);
-  p->ws = NULL;
   if (p->I_x > 2.0 * p->I_y)
-    return coning_errf(err, CONING_EINPUT,
-                       "parameters.I_x: %g kg m^2 exceeds 2 I_y = %g kg m^2 "
+    return coning_errk(err, CONING_EINPUT, "parameters.I_x",
+                       "%g kg m^2 exceeds 2 I_y = %g kg m^2 "
                        "(triangle inequality of a rigid axisymmetric body)",
                        p->I_x, 2.0 * p->I_y);
   p->S_eff = given(p->S) ? p->S : 0.25 * M_PI * p->d * p->d;
   p->d_tw = given(p->d_twist) ? p->d_twist : p->d;
   p->body = (coning_bal_body){p->m, p->d, p->S_eff, p->I_x, p->I_y};
   if (given(p->x_ref) && !given(p->x_cg))
-    return coning_errf(err, CONING_EINPUT,
-                       "parameters.x_ref: the table's moment reference needs "
+    return coning_errk(err, CONING_EINPUT, "parameters.x_ref",
+                       "the table's moment reference needs "
                        "the vehicle's CG x_cg too (both aft of the nose, m)");
 
   /* spin: exactly one of p, twist, twist_length */
   const int np = given(p->p_in) + given(p->twist) + given(p->twist_length);
   if (np != 1)
-    return coning_errf(err, CONING_EINPUT,
-                       "parameters.%s: %s the spin: give one of p (rad/s), "
-                       "twist (calibres per turn) or twist_length (m per turn)",
-                       np ? (given(p->p_in) ? "p" : "twist") : "p",
+    return coning_errk(err, CONING_EINPUT,
+                       np && !given(p->p_in) ? "parameters.twist"
+                                             : "parameters.p",
+                       "%s the spin: give one of p (rad/s), twist (calibres "
+                       "per turn) or twist_length (m per turn)",
                        np ? "more than one input for" : "missing:");
   if (given(p->twist) && !(p->twist != 0.0 && isfinite(p->twist)))
-    return coning_errf(err, CONING_EINPUT,
-                       "parameters.twist: expected a non-zero number of "
+    return coning_errk(err, CONING_EINPUT, "parameters.twist",
+                       "expected a non-zero number of "
                        "calibres per turn (< 0 left-hand), got %g",
                        p->twist);
   if (given(p->twist_length) &&
       !(p->twist_length != 0.0 && isfinite(p->twist_length)))
-    return coning_errf(err, CONING_EINPUT,
-                       "parameters.twist_length: expected a non-zero length "
+    return coning_errk(err, CONING_EINPUT, "parameters.twist_length",
+                       "expected a non-zero length "
                        "per turn (< 0 left-hand), got %g m",
                        p->twist_length);
   if (given(p->p_in) && !isfinite(p->p_in))
-    return coning_errf(err, CONING_EINPUT, "parameters.p: not finite");
+    return coning_errk(err, CONING_EINPUT, "parameters.p", "not finite");
   p->p0 = given(p->p_in)    ? p->p_in
           : given(p->twist) ? coning_twist_spin_cal(V_spin, p->twist, p->d_tw)
                             : coning_twist_spin_len(V_spin, p->twist_length);
   if ((rc = setup_aero(p, err))) return rc;
-  if ((rc = setup_atmosphere(p, err))) return rc;
-  if (!(p->ws = coning_projectile_ws_alloc(p, err))) return err->code;
-  return CONING_OK;
+  return setup_atmosphere(p, err);
 }
 
 int coning_projectile_aero_at(const coning_projectile_params *p,
@@ -381,7 +389,8 @@ static void cross3(const double a[3], const double b[3], double c[3])
 }
 
 void coning_projectile_local(const coning_projectile_params *p,
-                             const double y[], double out[CONING_P6_NOUT])
+                             const coning_projectile_ws *ws, const double y[],
+                             double out[CONING_P6_NOUT])
 {
   const double *V = &y[CONING_P6_VX], *h = &y[CONING_P6_HX];
   const double en = sqrt(dot3(&y[CONING_P6_EX], &y[CONING_P6_EX]));
@@ -424,7 +433,7 @@ void coning_projectile_local(const coning_projectile_params *p,
       CONING_P6_O_REP_UP, CONING_P6_O_REP_CLASSIC, CONING_P6_O_DECEL};
   for (size_t k = 0; k < sizeof from_aero / sizeof *from_aero; k++)
     out[from_aero[k]] = NAN;
-  if (coning_projectile_aero_at(p, p->ws, y[CONING_P6_Z], v, &air, &mach, c,
+  if (coning_projectile_aero_at(p, ws, y[CONING_P6_Z], v, &air, &mach, c,
                                 &which)) {
     out[CONING_P6_O_MACH] = mach;
     return; /* outside the tables: the run stops there */

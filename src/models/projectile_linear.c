@@ -30,38 +30,43 @@ static size_t dim(const void *p)
   return CONING_PL_NSTATE;
 }
 
-static int derive(void *vp, coning_err *err)
+static int derive(void *vp, const coning_derive_ctx *ctx, coning_err *err)
 {
   PRJ *p = vp;
   int rc;
+  (void)ctx; /* the tables are CSV in SI: no units system, no store */
   if ((rc = coning_projectile_setup(p, p->V, err))) return rc;
-  /* the air: given, or the atmosphere's at the altitude */
+  /* the air and the coefficients at the flight condition, through the
+   * interpolants built here for the purpose */
+  coning_projectile_ws *w = coning_projectile_ws_alloc(p, err);
+  if (!w) return err->code;
   coning_air air = {NAN, NAN, NAN, NAN};
-  if (!given(p->rho_in) || !given(p->a_in)) {
-    if (coning_atmos_eval(&p->atm, p->ws->atmos, p->altitude, &air)) {
-      char buf[600];
-      coning_projectile_range_msg(p, 2, p->altitude, 0.0, buf, sizeof buf);
-      return coning_errf(err, CONING_EINPUT, "parameters.altitude: %s", buf);
-    }
+  char buf[700];
+  if ((!given(p->rho_in) || !given(p->a_in)) &&
+      coning_atmos_eval(&p->atm, w->atmos, p->altitude, &air)) {
+    coning_projectile_ws_free(w);
+    coning_projectile_range_msg(p, 2, p->altitude, 0.0, buf, sizeof buf);
+    return coning_errk(err, CONING_EINPUT, "parameters.altitude", "%s", buf);
   }
   p->rho = given(p->rho_in) ? p->rho_in : air.rho;
   p->a = given(p->a_in) ? p->a_in : air.a;
   p->mach = p->V / p->a;
-  if (coning_aero_eval(&p->aero, p->ws->aero, p->mach, p->c)) {
-    char buf[600];
+  rc = coning_aero_eval(&p->aero, w->aero, p->mach, p->c);
+  coning_projectile_ws_free(w);
+  if (rc) {
     coning_projectile_range_msg(p, 1, p->mach, 0.0, buf, sizeof buf);
-    return coning_errf(err, CONING_EINPUT, "%s: at V = %g m/s, a = %g m/s: %s",
+    return coning_errk(err, CONING_EINPUT,
                        p->aero_file[0] && strcmp(p->aero_file, "none")
                            ? "parameters.aero"
                            : "parameters.mach",
-                       p->V, p->a, buf);
+                       "at V = %g m/s, a = %g m/s: %s", p->V, p->a, buf);
   }
   const coning_bal_flight f = {p->rho, p->V, p->p0, p->g, p->theta};
   coning_bal_groups *g = &p->gr;
   coning_bal_groups_eval(&p->body, p->c, p->aero.split_damping, &f, g);
   if (g->M == 0.0)
-    return coning_errf(err, CONING_EINPUT,
-                       "parameters.C_Ma: zero at Mach %g: the gyroscopic "
+    return coning_errk(err, CONING_EINPUT, "parameters.C_Ma",
+                       "zero at Mach %g: the gyroscopic "
                        "stability factor is undefined",
                        p->mach);
   p->Sg = coning_bal_sg(g->P, g->M);
@@ -88,10 +93,12 @@ static int derive(void *vp, coning_err *err)
   p->xi0_re = p->beta0, p->xi0_im = -p->alpha0;
   p->dxi0_re = p->w_yaw / p->vd - g->CLa_s * p->xi0_re;
   p->dxi0_im = -p->w_pitch / p->vd - g->CLa_s * p->xi0_im - g->G;
-  return coning_bal_epicycle_init(g, p->xi0_re, p->xi0_im, p->dxi0_re,
-                                  p->dxi0_im, &p->epi, err)
-             ? coning_err_prefix(err, "parameters: ")
-             : CONING_OK;
+  if (coning_bal_epicycle_init(g, p->xi0_re, p->xi0_im, p->dxi0_re, p->dxi0_im,
+                               &p->epi, err)) {
+    coning_err_set_key(err, "parameters");
+    return coning_err_prefix(err, "parameters: ");
+  }
+  return CONING_OK;
 }
 
 static int init(const void *vp, double y0[], coning_err *err)
@@ -107,11 +114,12 @@ static int init(const void *vp, double y0[], coning_err *err)
 
 /* xi-dd = (V/d)^2 [(M + E + iPT) xi + F] - (V/d)(H - iP) xi-dot: the
  * arc-length equation at constant V (d/dt = (V/d) d/ds) */
-static int rhs(double t, const double y[], double dydt[], void *vp)
+static int rhs(double t, const double y[], double dydt[], const void *vp,
+               void *ws)
 {
   const PRJ *p = vp;
   const coning_bal_groups *g = &p->gr;
-  (void)t; /* autonomous */
+  (void)t, (void)ws; /* autonomous; no workspace */
   const double w = p->vd, w2 = w * w, K = g->M + g->E, PT = g->P * g->T;
   const double xr = y[CONING_PL_XR], xi = y[CONING_PL_XI];
   const double dr = y[CONING_PL_DXR], di = y[CONING_PL_DXI];
@@ -127,10 +135,10 @@ static int rhs(double t, const double y[], double dydt[], void *vp)
 }
 
 static int jac(double t, const double y[], double *dfdy, double dfdt[],
-               void *vp)
+               const void *vp, void *ws)
 {
   const PRJ *p = vp;
-  (void)t, (void)y;
+  (void)t, (void)y, (void)ws;
   /* the per-calibre matrix, rows of xi'' scaled by (V/d)^2 and (V/d) */
   double a[16];
   coning_bal_matrix(&p->gr, a);
@@ -145,9 +153,11 @@ static int jac(double t, const double y[], double *dfdy, double dfdt[],
   return GSL_SUCCESS;
 }
 
-static void output(double t, const double y[], const void *vp, double out[])
+static void output(double t, const double y[], const void *vp, void *ws,
+                   double out[])
 {
   const PRJ *p = vp;
+  (void)ws;
   const double xr = y[CONING_PL_XR], xi = y[CONING_PL_XI];
   double cr, ci;
   coning_bal_epicycle_eval(&p->epi, t * p->vd, &cr, &ci);
@@ -270,7 +280,9 @@ const coning_model coning_model_projectile_linear = {
     .params_size = sizeof(PRJ),
     .dim = dim,
     .derive = derive,
-    .release = coning_projectile_release,
+    .ws_alloc = NULL,
+    .ws_free = NULL,
+    .reset = NULL,
     .init = init,
     .rhs = rhs,
     .jac = jac,
