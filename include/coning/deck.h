@@ -46,6 +46,12 @@ int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
                          coning_err *err);
 
 const char *coning_deck_file(const coning_deck *d);
+/* The directory relative file names in the deck are resolved against: by
+ * default the deck file's (NULL if its name has none: the working
+ * directory). A deck made from another's text (a sweep's case template)
+ * keeps the original's. coning_deck_base writes into buf if needed. */
+int coning_deck_set_base(coning_deck *d, const char *dir, coning_err *err);
+const char *coning_deck_base(const coning_deck *d, char *buf, size_t len);
 const coning_node *coning_deck_root(const coning_deck *d);
 /* Node at a dotted path from the root ("initial.w[1]": item 1 of a list),
  * or NULL. */

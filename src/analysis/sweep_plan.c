@@ -1036,6 +1036,15 @@ int coning_sweep_template(const coning_sweep_plan *p, const coning_deck *d,
     free(b.s);
     return rc;
   }
+  /* file names in the cases stay relative to the sweep deck's directory */
+  char dir[4096];
+  if ((rc = coning_deck_set_base(*out, coning_deck_base(d, dir, sizeof dir),
+                                 err))) {
+    coning_deck_free(*out);
+    *out = NULL;
+    free(b.s);
+    return rc;
+  }
   if (text)
     *text = b.s;
   else

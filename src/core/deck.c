@@ -21,6 +21,7 @@ struct coning_node {
 
 struct coning_deck {
   char *file;
+  char *base; /* directory of relative file names (NULL: the file's) */
   coning_node *root;
 };
 
@@ -276,6 +277,7 @@ int coning_deck_clone(coning_deck **out, const coning_deck *d, coning_err *err)
   *out = NULL;
   coning_deck *c = calloc(1, sizeof *c);
   if (!c || !(c->file = strdup(d->file)) ||
+      (d->base && !(c->base = strdup(d->base))) ||
       (d->root && !(c->root = node_clone(d->root)))) {
     coning_deck_free(c);
     return coning_errf(err, CONING_ENOMEM, "deck: out of memory");
@@ -289,7 +291,26 @@ void coning_deck_free(coning_deck *d)
   if (!d) return;
   node_free(d->root);
   free(d->file);
+  free(d->base);
   free(d);
+}
+
+int coning_deck_set_base(coning_deck *d, const char *dir, coning_err *err)
+{
+  char *b = dir ? strdup(dir) : NULL;
+  if (dir && !b) return coning_errf(err, CONING_ENOMEM, "deck: out of memory");
+  free(d->base);
+  d->base = b;
+  return CONING_OK;
+}
+
+const char *coning_deck_base(const coning_deck *d, char *buf, size_t len)
+{
+  if (d->base) return d->base;
+  const char *slash = strrchr(d->file, '/');
+  if (!slash) return NULL;
+  snprintf(buf, len, "%.*s", (int)(slash - d->file), d->file);
+  return buf;
 }
 
 /* ---- --set -------------------------------------------------------------- */
@@ -757,12 +778,12 @@ static int bind_one(const coning_deck *d, const coning_node *v,
      * (line 0) is relative to the working directory, as on a command
      * line; "scheme:..." names (builtin:baseline) and the words the table
      * lists in choices ("none") are not paths */
-    const char *slash = d ? strrchr(d->file, '/') : NULL;
-    if ((q->flags & CONING_F_PATH) && v->line > 0 && s[0] != '/' && slash &&
+    char dirbuf[4096];
+    const char *dir = d ? coning_deck_base(d, dirbuf, sizeof dirbuf) : NULL;
+    if ((q->flags & CONING_F_PATH) && v->line > 0 && s[0] != '/' && dir &&
         !is_scheme(s) && !(q->choices && choice_index(q->choices, s) >= 0)) {
-      const int dl = (int)(slash - d->file);
-      if ((size_t)snprintf(base + q->offset, q->maxlen, "%.*s/%s", dl, d->file,
-                           s) >= q->maxlen)
+      if ((size_t)snprintf(base + q->offset, q->maxlen, "%s/%s", dir, s) >=
+          q->maxlen)
         return placed(coning_errf(err, CONING_EINPUT,
                                   "%s: %s: file name too long with the deck's "
                                   "directory (at most %zu characters)",

@@ -361,18 +361,24 @@ void coning_projectile_range_msg(const coning_projectile_params *p, int which,
     if (!isnan(p->hold_below) || !isnan(p->hold_above))
       snprintf(hold, sizeof hold, ", held to Mach %g..%g", a->mach_lo,
                a->mach_hi);
+    char when[64] = "";
+    if (!isnan(t)) snprintf(when, sizeof when, " at t = %.6g s", t);
     snprintf(buf, len,
-             "the aerodynamic table (%s) covers Mach %g..%g%s; the flight "
-             "reaches Mach %.5g at t = %.6g s (extend the table, or hold its "
-             "end rows explicitly with mach_hold_below/mach_hold_above)",
-             src, a->knot_lo, a->knot_hi, hold, value, t);
+             "the aerodynamic table (%s) covers Mach %g..%g%s; the flight %s "
+             "Mach %.5g%s (extend the table, or hold its end rows explicitly "
+             "with mach_hold_below/mach_hold_above)",
+             src, a->knot_lo, a->knot_hi, hold,
+             isnan(t) ? "condition is at" : "reaches", value, when);
   } else {
+    char when[64] = "";
+    if (!isnan(t)) snprintf(when, sizeof when, " at t = %.6g s", t);
     snprintf(buf, len,
-             "the atmosphere (%s) covers altitudes %g..%g m; the flight "
-             "reaches %.6g m at t = %.6g s",
+             "the atmosphere (%s) covers altitudes %.6g..%.6g m; the flight "
+             "%s %.6g m%s",
              is_none(p->atmosphere, "isa") ? "ISA, -5..32 km geopotential"
                                            : p->atmosphere,
-             p->atm.z_min, p->atm.z_max, value, t);
+             p->atm.z_min, p->atm.z_max,
+             isnan(t) ? "condition is at" : "reaches", value, when);
   }
 }
 

@@ -45,7 +45,7 @@ static int derive(void *vp, const coning_derive_ctx *ctx, coning_err *err)
   if ((!given(p->rho_in) || !given(p->a_in)) &&
       coning_atmos_eval(&p->atm, w->atmos, p->altitude, &air)) {
     coning_projectile_ws_free(w);
-    coning_projectile_range_msg(p, 2, p->altitude, 0.0, buf, sizeof buf);
+    coning_projectile_range_msg(p, 2, p->altitude, NAN, buf, sizeof buf);
     return coning_errk(err, CONING_EINPUT, "parameters.altitude", "%s", buf);
   }
   p->rho = given(p->rho_in) ? p->rho_in : air.rho;
@@ -54,12 +54,12 @@ static int derive(void *vp, const coning_derive_ctx *ctx, coning_err *err)
   rc = coning_aero_eval(&p->aero, w->aero, p->mach, p->c);
   coning_projectile_ws_free(w);
   if (rc) {
-    coning_projectile_range_msg(p, 1, p->mach, 0.0, buf, sizeof buf);
+    coning_projectile_range_msg(p, 1, p->mach, NAN, buf, sizeof buf);
     return coning_errk(err, CONING_EINPUT,
                        p->aero_file[0] && strcmp(p->aero_file, "none")
                            ? "parameters.aero"
                            : "parameters.mach",
-                       "at V = %g m/s, a = %g m/s: %s", p->V, p->a, buf);
+                       "%s; V = %g m/s, a = %g m/s", buf, p->V, p->a);
   }
   const coning_bal_flight f = {p->rho, p->V, p->p0, p->g, p->theta};
   coning_bal_groups *g = &p->gr;
