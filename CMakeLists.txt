@@ -115,4 +115,6 @@ foreach(src ${CONING_BENCH})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE coning OpenMP::OpenMP_C)
+  target_compile_definitions(${name} PRIVATE
+    CONING_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()

@@ -324,6 +324,52 @@ static void results(coning_summary *S, const traj_ctx *x, const double *oi,
   coning_summary_result_text(S, "verdict", v);
 }
 
+/* The first t_epi seconds again, sampled at 1/40 of the fast arm's period
+ * (the deck's dt_out may alias it): yaw right, up and the repose, deg. */
+typedef struct {
+  const coning_projectile_params *p;
+  void *ws;
+  double *v; /* 4 per sample */
+  size_t n, cap;
+} early_ctx;
+
+static int early_sample(double t, const double y[], size_t dim, void *vc)
+{
+  early_ctx *e = vc;
+  double out[CONING_P6_NOUT];
+  const double d = 180.0 / M_PI;
+  (void)dim;
+  if (e->n == e->cap) return CONING_STOP;
+  coning_model_projectile_6dof.output(t, y, e->p, e->ws, out);
+  double *r = e->v + 4 * e->n++;
+  r[0] = out[CONING_P6_O_YAW_RIGHT] * d, r[1] = out[CONING_P6_O_YAW_UP] * d;
+  r[2] = out[CONING_P6_O_REP_RIGHT] * d, r[3] = out[CONING_P6_O_REP_UP] * d;
+  return 0;
+}
+
+static int early_epicycle(const coning_job *job, double t_epi, double dt,
+                          early_ctx *e, coning_err *err)
+{
+  const coning_case *c = job->c;
+  const traj_settings *s = c->s;
+  coning_integ_opts o;
+  coning_run_settings_opts(&s->run, &o);
+  o.t_end = t_epi;
+  o.dt_out = dt;
+  e->p = c->p;
+  e->cap = (size_t)(t_epi / dt) + 2;
+  if (!(e->v = malloc(4 * e->cap * sizeof *e->v)))
+    return coning_errf(err, CONING_ENOMEM, "out of memory");
+  coning_integ *w = coning_integ_alloc(c->model, c->p, &o, err);
+  if (!w) return err->code;
+  e->ws = coning_integ_ws(w);
+  double y0[CONING_P6_NSTATE];
+  int rc = c->model->init(c->p, y0, err);
+  if (!rc) rc = coning_integ_run(w, y0, early_sample, e, NULL, NULL, err);
+  coning_integ_free(w);
+  return rc;
+}
+
 static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
 {
   const size_t n = x->pn;
@@ -334,6 +380,22 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
     for (size_t k = 0; k < n; k++)
       col[j * n + k] = x->pb[k * NB + j];
 #define C(j) (col + (size_t)(j)*n)
+  /* the smooth curves (stability factors, repose, trajectory) at most
+   * every k-th sample, k to keep about 2000; the yaw keeps every sample */
+  const size_t k = n > 2000 ? n / 2000 : 1;
+  const size_t nd = (n - 1) / k + 1 + ((n - 1) % k != 0);
+  double *dcol = malloc(NB * nd * sizeof *dcol);
+  if (!dcol) {
+    free(col);
+    return coning_errf(err, CONING_ENOMEM, "out of memory");
+  }
+  for (size_t j = 0; j < NB; j++) {
+    size_t m = 0;
+    for (size_t i = 0; i < n; i += k)
+      dcol[j * nd + m++] = C(j)[i];
+    if (m < nd) dcol[j * nd + m++] = C(j)[n - 1];
+  }
+#define D(j) (dcol + (size_t)(j)*nd)
   int rc;
   coning_figure f;
   const char *who = job->c->deck ? coning_deck_file(job->c->deck) : "";
@@ -375,8 +437,8 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
       (coning_series){px, py, NP, "stable region", CONING_PLOT_FILL};
   f.panel[0].series[1] =
       (coning_series){lx, ly, NP, "1/S_g = S_d(2 - S_d)", CONING_PLOT_COLOR(1)};
-  f.panel[0].series[2] =
-      (coning_series){C(B_SD), C(B_ISG), n, "the flight", CONING_PLOT_COLOR(2)};
+  f.panel[0].series[2] = (coning_series){D(B_SD), D(B_ISG), nd, "the flight",
+                                         CONING_PLOT_COLOR(2)};
   f.panel[0].series[3] =
       (coning_series){&mx, &my, 1, "muzzle", 1 | CONING_PLOT_COLOR(3)};
   f.panel[0].series[4] = (coning_series){
@@ -394,17 +456,17 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
   f.panel[0] = (coning_panel){.title = "gyroscopic stability factor",
                               .xlabel = "t (s)",
                               .ylabel = "S_g"};
-  f.panel[0].series[0] = (coning_series){C(B_T), C(B_SG), n, "S_g", 0};
+  f.panel[0].series[0] = (coning_series){D(B_T), D(B_SG), nd, "S_g", 0};
   f.panel[0].nseries = 1;
   f.panel[1] = (coning_panel){
       .title = "dynamic stability factor", .xlabel = "t (s)", .ylabel = "S_d"};
-  f.panel[1].series[0] = (coning_series){C(B_T), C(B_SD), n, "S_d", 0};
+  f.panel[1].series[0] = (coning_series){D(B_T), D(B_SD), nd, "S_d", 0};
   f.panel[1].nseries = 1;
   f.panel[2] = (coning_panel){.title = "stability margin S_d(2 - S_d) - 1/S_g "
                                        "(> 0: stable)",
                               .xlabel = "t (s)",
                               .ylabel = "margin"};
-  f.panel[2].series[0] = (coning_series){C(B_T), C(B_MARGIN), n, "margin", 0};
+  f.panel[2].series[0] = (coning_series){D(B_T), D(B_MARGIN), nd, "margin", 0};
   f.panel[2].nseries = 1;
   if ((rc = coning_plot_write(&f, job->out, "stability_factors", err)))
     goto out;
@@ -413,38 +475,67 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
   const double lmin = fmin(fabs(x->muzzle[CONING_P6_O_LAMF]),
                            fabs(x->muzzle[CONING_P6_O_LAMS]));
   const double t_epi = fmin(C(B_T)[n - 1], fmax(0.5, 3.0 / lmin));
-  size_t ne = 0;
-  while (ne < n && C(B_T)[ne] <= t_epi)
-    ne++;
+  const double Tf = 2.0 * M_PI / fmax(fabs(x->muzzle[CONING_P6_O_OMF]), 1e-3);
+  early_ctx e;
+  memset(&e, 0, sizeof e);
+  rc = early_epicycle(job, t_epi, fmin(Tf / 40.0, t_epi / 200.0), &e, err);
+  if (rc) {
+    free(e.v);
+    goto out;
+  }
+  double *er = e.v; /* columns from the rows: right, up, repose right, up */
+  double *ec = malloc(4 * e.n * sizeof *ec);
+  if (!ec) {
+    free(e.v);
+    rc = coning_errf(err, CONING_ENOMEM, "out of memory");
+    goto out;
+  }
+  for (size_t i = 0; i < e.n; i++)
+    for (int j = 0; j < 4; j++)
+      ec[j * e.n + i] = er[4 * i + j];
   memset(&f, 0, sizeof f);
-  snprintf(title, sizeof title, "epicycle: the axis about the velocity: %s",
-           who);
+  snprintf(title, sizeof title, "epicycle: %s", who);
   f.title = title;
   f.npanels = 2, f.width = 900, f.height = 1300;
-  char t0[128];
+  char t0[160];
   snprintf(t0, sizeof t0,
-           "first %.3g s (3 e-foldings of the slower arm), "
-           "equal scales",
-           C(B_T)[ne ? ne - 1 : 0]);
+           "axis about the velocity, the first %.3g s (3 e-foldings of the "
+           "slower arm), equal scales",
+           t_epi);
   f.panel[0] = (coning_panel){.title = t0,
                               .xlabel = "yaw right (deg)",
                               .ylabel = "yaw up (deg)",
                               .equal = 1};
   f.panel[0].series[0] =
-      (coning_series){C(B_YR), C(B_YU), ne, "6-DOF", CONING_PLOT_COLOR(2)};
-  f.panel[0].series[1] = (coning_series){
-      C(B_RR), C(B_RU), ne, "yaw of repose (linear)", 2 | CONING_PLOT_COLOR(3)};
+      (coning_series){ec, ec + e.n, e.n, "6-DOF", CONING_PLOT_COLOR(2)};
+  f.panel[0].series[1] =
+      (coning_series){ec + 2 * e.n, ec + 3 * e.n, e.n, "yaw of repose (linear)",
+                      2 | CONING_PLOT_COLOR(3)};
   f.panel[0].nseries = 2;
-  f.panel[1] = (coning_panel){.title = "the whole flight",
-                              .xlabel = "yaw right (deg)",
-                              .ylabel = "yaw up (deg)"};
-  f.panel[1].series[0] =
-      (coning_series){C(B_YR), C(B_YU), n, "6-DOF", CONING_PLOT_COLOR(2)};
-  f.panel[1].series[1] = (coning_series){
-      C(B_RR), C(B_RU), n, "yaw of repose (linear)", 2 | CONING_PLOT_COLOR(3)};
+  /* the rest of the flight, where the axis follows the yaw of repose */
+  size_t ne = 0;
+  while (ne + 1 < n && C(B_T)[ne] < t_epi)
+    ne++;
+  size_t nde = 0;
+  while (nde + 1 < nd && D(B_T)[nde] < t_epi)
+    nde++;
+  char t1[160];
+  snprintf(t1, sizeof t1,
+           "from %.3g s to the end: the axis follows the yaw of repose",
+           C(B_T)[ne]);
+  f.panel[1] = (coning_panel){
+      .title = t1, .xlabel = "yaw right (deg)", .ylabel = "yaw up (deg)"};
+  f.panel[1].series[0] = (coning_series){C(B_YR) + ne, C(B_YU) + ne, n - ne,
+                                         "6-DOF", CONING_PLOT_COLOR(2)};
+  f.panel[1].series[1] =
+      (coning_series){D(B_RR) + nde, D(B_RU) + nde, nd - nde,
+                      "yaw of repose (linear)", 2 | CONING_PLOT_COLOR(3)};
   f.panel[1].nseries = 2;
   coning_plot_fit_legends(&f);
-  if ((rc = coning_plot_write(&f, job->out, "epicycle", err))) goto out;
+  rc = coning_plot_write(&f, job->out, "epicycle", err);
+  free(ec);
+  free(e.v);
+  if (rc) goto out;
 
   /* ---- total yaw ---- */
   memset(&f, 0, sizeof f);
@@ -457,7 +548,7 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
   f.panel[0].series[0] =
       (coning_series){C(B_T), C(B_YAW), n, "total yaw (6-DOF)", 0};
   f.panel[0].series[1] =
-      (coning_series){C(B_T), C(B_RC), n, "yaw of repose (classical)", 2};
+      (coning_series){D(B_T), D(B_RC), nd, "yaw of repose (classical)", 2};
   f.panel[0].nseries = 2;
   f.panel[1] = (coning_panel){
       .title = "components", .xlabel = "t (s)", .ylabel = "yaw (deg)"};
@@ -474,16 +565,18 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
   f.npanels = 2;
   f.panel[0] = (coning_panel){
       .title = "altitude", .xlabel = "range (km)", .ylabel = "altitude (km)"};
-  f.panel[0].series[0] = (coning_series){C(B_RANGE), C(B_ALT), n, NULL, 0};
+  f.panel[0].series[0] = (coning_series){D(B_RANGE), D(B_ALT), nd, NULL, 0};
   f.panel[0].nseries = 1;
   f.panel[1] = (coning_panel){.title = "drift (right of the line of fire)",
                               .xlabel = "range (km)",
                               .ylabel = "drift (m)"};
-  f.panel[1].series[0] = (coning_series){C(B_RANGE), C(B_DRIFT), n, NULL, 0};
+  f.panel[1].series[0] = (coning_series){D(B_RANGE), D(B_DRIFT), nd, NULL, 0};
   f.panel[1].nseries = 1;
   rc = coning_plot_write(&f, job->out, "trajectory", err);
 #undef C
+#undef D
 out:
+  free(dcol);
   free(col);
   return rc;
 }
