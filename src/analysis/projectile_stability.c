@@ -236,8 +236,8 @@ static int simulate(coning_job *job, const pstab_settings *s, coning_err *err)
     coning_figure f;
     memset(&f, 0, sizeof f);
     char title[600];
-    snprintf(title, sizeof title, "epicycle at a frozen flight condition: %s",
-             coning_deck_file(c->deck));
+    coning_plot_title(c->model->name, "epicycle at a frozen flight condition",
+                      coning_deck_file(c->deck), title, sizeof title);
     f.title = title;
     f.npanels = 1, f.width = 900, f.height = 860;
     /* one slow-arm cycle: the rosette; the decay is in yaw.png */
@@ -265,7 +265,8 @@ static int simulate(coning_job *job, const pstab_settings *s, coning_err *err)
     rc = coning_plot_write(&f, job->out, "epicycle", err);
     if (!rc) {
       memset(&f, 0, sizeof f);
-      snprintf(title, sizeof title, "total yaw: %s", coning_deck_file(c->deck));
+      coning_plot_title(c->model->name, "total yaw", coning_deck_file(c->deck),
+                        title, sizeof title);
       f.title = title;
       f.npanels = 1;
       f.height = 420;
@@ -479,9 +480,9 @@ static int sweeps(coning_job *job, const pstab_settings *s,
       coning_figure f;
       memset(&f, 0, sizeof f);
       char title[600];
-      snprintf(title, sizeof title,
-               "growth rates of the arms (> 0: the arm grows): %s",
-               coning_deck_file(job->c->deck));
+      coning_plot_title(job->c->model->name,
+                        "growth rates of the arms (> 0: the arm grows)",
+                        coning_deck_file(job->c->deck), title, sizeof title);
       f.title = title;
       f.npanels = 3;
       f.height = 1000;
@@ -580,8 +581,8 @@ static int diagram(coning_job *job, const coning_projectile_params *p,
   coning_figure f;
   memset(&f, 0, sizeof f);
   char title[600];
-  snprintf(title, sizeof title, "stability diagram: %s",
-           coning_deck_file(job->c->deck));
+  coning_plot_title(job->c->model->name, "stability diagram",
+                    coning_deck_file(job->c->deck), title, sizeof title);
   f.title = title;
   f.npanels = 1, f.width = 1000, f.height = 760;
   f.panel[0] = (coning_panel){

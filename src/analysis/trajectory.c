@@ -420,7 +420,8 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
   double mx = C(B_SD)[0], my = C(B_ISG)[0];
   double ex = C(B_SD)[n - 1], ey = C(B_ISG)[n - 1];
   memset(&f, 0, sizeof f);
-  snprintf(title, sizeof title, "stability diagram: %s", who);
+  coning_plot_title(job->c->model->name, "stability diagram", who, title,
+                    sizeof title);
   f.title = title;
   f.npanels = 1, f.width = 1000, f.height = 760;
   f.panel[0] = (coning_panel){
@@ -450,7 +451,8 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
 
   /* ---- S_g, S_d against time ---- */
   memset(&f, 0, sizeof f);
-  snprintf(title, sizeof title, "stability factors along the flight: %s", who);
+  coning_plot_title(job->c->model->name, "stability factors along the flight",
+                    who, title, sizeof title);
   f.title = title;
   f.npanels = 3;
   f.panel[0] = (coning_panel){.title = "gyroscopic stability factor",
@@ -494,7 +496,7 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
     for (int j = 0; j < 4; j++)
       ec[j * e.n + i] = er[4 * i + j];
   memset(&f, 0, sizeof f);
-  snprintf(title, sizeof title, "epicycle: %s", who);
+  coning_plot_title(job->c->model->name, "epicycle", who, title, sizeof title);
   f.title = title;
   f.npanels = 2, f.width = 900, f.height = 1300;
   char t0[160];
@@ -539,7 +541,7 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
 
   /* ---- total yaw ---- */
   memset(&f, 0, sizeof f);
-  snprintf(title, sizeof title, "total yaw: %s", who);
+  coning_plot_title(job->c->model->name, "total yaw", who, title, sizeof title);
   f.title = title;
   f.npanels = 2;
   f.panel[0] = (coning_panel){.title = "total yaw and the yaw of repose",
@@ -560,7 +562,8 @@ static int plots(coning_job *job, const traj_ctx *x, coning_err *err)
 
   /* ---- trajectory ---- */
   memset(&f, 0, sizeof f);
-  snprintf(title, sizeof title, "trajectory: %s", who);
+  coning_plot_title(job->c->model->name, "trajectory", who, title,
+                    sizeof title);
   f.title = title;
   f.npanels = 2;
   f.panel[0] = (coning_panel){
