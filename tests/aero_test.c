@@ -90,7 +90,7 @@ static void test_convert(void)
   CHECK(!a.split_damping && a.given[CONING_AERO_CX0] == 2 &&
             a.given[CONING_AERO_CD0] == 0,
         "what was given");
-  /* a hand check at Mach 2 (m107.md sec. 2.2): C_La = 2.747 - 0.294 */
+  /* a hand check at Mach 2 (docs/projectile.md sec. 12): C_La = 2.747 - 0.294 */
   CHECK_ABS(a.c[CONING_AERO_CLA][12], 2.453, 1e-15);
   CHECK_ABS(a.c[CONING_AERO_CDD2][12], 3.460 + 2.747 - 0.147, 1e-15);
   CHECK(a.c[CONING_AERO_CMQ_MAD][12] == -7.65, "Cmq/2");

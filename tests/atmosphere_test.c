@@ -14,7 +14,7 @@
 static void test_isa(void)
 {
   /* geopotential H (m) -> T (K), p (Pa), rho (kg/m^3), a (m/s) as printed
-   * in the US 1976 tables (= ISO 2533); /work/notes/projectile/references.md
+   * in the US 1976 tables (= ISO 2533); docs/projectile.md sec. 11
    * R2. Bar: half a unit of the last printed digit, relative, for T, rho
    * and a; for p 1e-5, because the US 1976 tables are computed with R* =
    * 8.31432 J/(mol K) and M0 = 28.9644 kg/kmol (R = 287.0531) against

@@ -1,7 +1,7 @@
 /* linear_theory_test.c -- McCoy's linear theory with drag (src/ballistics/
  * linear_theory.c) against published worked numbers and second methods:
  *   McCoy, Modern Exterior Ballistics sec. 10.11 (.308 168 gr, every
- *     printed intermediate; /work/notes/projectile/references.md R3);
+ *     printed intermediate; docs/projectile.md sec. 11);
  *   McCoy, BRL-MR-3476 Table 5 (5.56 mm SS109/M855, S_g, S_d, lambda per
  *     round from the Table 3 coefficients; R12);
  *   BRL MR-1582 (155 mm M107 dynamically unstable subsonic at 1/25; R14);
@@ -92,7 +92,8 @@ static void test_m107(void)
 {
   coning_bal_groups g;
   m107_groups(&g, M_PI / 4);
-  /* R1/R5: the python reference of the notes (lin.py), 7 digits printed;
+  /* R1/R5: a python (numpy) evaluation of the same formulas made for the
+   * issue, 7 digits printed;
    * the same formulas in double: bar 1e-6 on the printed rounding */
   CHECK_REL(g.P, 3.720307e-02, 1e-6);
   CHECK_REL(g.M, 1.066400e-04, 1e-6);
@@ -128,14 +129,14 @@ static void test_m107(void)
             1e-13);
   double rr, rd;
   coning_bal_repose(&g, &rr, &rd);
-  /* right of the trajectory and slightly up (theory.md sec. 6):
+  /* right of the trajectory and slightly up (docs/projectile.md):
    * xi_R = PG/(M + iPT): Re = PG M/(M^2 + P^2T^2), Im = -PG PT/(...) */
   const double den = g.M * g.M + g.P * g.P * g.T * g.T;
   CHECK_REL(rr, g.P * g.G * g.M / den, 1e-14);
   CHECK_REL(rd, -g.P * g.G * g.P * g.T / den, 1e-14);
   CHECK(rr > 0 && rd < 0, "right and up");
   /* the drag term: without -C_D* in H the fast arm is 6.2 % more damped
-   * (references.md R5, the issue's "7 % off") */
+   * (docs/projectile.md sec. 11, the issue's "7 % off") */
   double re0[2], im0[2];
   coning_bal_roots(g.P, g.M, g.H + g.CD_s, g.T, 0.0, re0, im0);
   double lam[2], phi[2], lam0[2];
@@ -182,7 +183,7 @@ static void test_order(void)
   CHECK_ABS(dl[1] / dl[2], 8.0, 0.05);
   CHECK_ABS(dp[0] / dp[1], 4.0, 0.03);
   CHECK_ABS(dp[1] / dp[2], 4.0, 0.03);
-  CHECK_REL(dl[0], -1.6185e-9, 1e-4); /* references.md R4 */
+  CHECK_REL(dl[0], -1.6185e-9, 1e-4); /* docs/projectile.md sec. 11 */
   CHECK_REL(dp[0], -1.0322e-6, 1e-4);
 }
 
@@ -254,7 +255,7 @@ static void test_boundaries(void)
     const double Pc = sqrt(4 * g.M * coning_bal_sg_required(Sd));
     CHECK_REL(brent(&b, 0.5 * Pc, 2 * Pc), Pc, 1e-10);
   }
-  /* the notes' value from the groups rounded to 7 digits: bar 1e-6 */
+  /* the value from the groups rounded to 7 digits: bar 1e-6 */
   CHECK_REL(sqrt(4 * g.M * coning_bal_sg_required(coning_bal_sd(g.H, g.T))),
             2.078380389692e-02, 1e-6);
   /* the gyroscopic boundary: with S_d = 1 the roots cross exactly at
@@ -420,7 +421,7 @@ static void test_brl1582(void)
       const double Sg = coning_bal_sg(g.P, g.M), Sd = coning_bal_sd(g.H, g.T);
       double re[2], im[2];
       coning_bal_roots(g.P, g.M, g.H, g.T, g.E, re, im);
-      /* the notes' values to their 3 printed decimals */
+      /* a python check's values to their 3 printed decimals */
       CHECK_ABS(Sg, r[i].Sg, 0.0005);
       CHECK_ABS(Sd, r[i].Sd[j], 0.0005);
       /* the report: "dynamically unstable in the subsonic region at 1/25":
@@ -507,7 +508,7 @@ static void test_seed(void)
     double re[2], im[2];
     coning_bal_roots(g.P, g.M, g.H, g.T, g.E, re, im);
     /* exact roots x u/d = the seed's exact roots (bar 1e-13: a handful of
-     * roundings in the conversion; the notes measured 2e-16 in python) */
+     * roundings in the conversion; a python check measured 2e-16) */
     for (int j = 0; j < 2; j++) {
       const double complex a = (re[j] + CI * im[j]) * u / d;
       const double complex s = sp.s_re[j] + CI * sp.s_im[j];

@@ -165,7 +165,7 @@ static void test_linear(void)
 {
   double n1, n2;
   const double e1 = r6_case(1.0, &n1), e2 = r6_case(0.5, &n2);
-  /* references.md R6 (python): 6.6e-4 at 1 rad/s (yaw 0.82 deg), 1.6e-4
+  /* docs/projectile.md sec. 10 (a python check made for the issue): 6.6e-4 at 1 rad/s (yaw 0.82 deg), 1.6e-4
    * at 0.5: bar 2e-3 and the ratio 4 +- 0.6 (the residual is the O(yaw^2)
    * nonlinearity of the 6-DOF, so it quarters when the yaw halves) */
   CHECK(e1 < 2e-3 && e1 > 1e-5, "6-DOF vs linear at 1 rad/s: %.3g", e1);
@@ -231,7 +231,7 @@ static void test_repose(void)
   /* the 6-DOF yaw right of the trajectory, averaged over +-0.5 s (the
    * epicycle's arms have periods of 0.05 and 0.3 s here), against the
    * linear yaw of repose P G/(M + iPT): bar 2 % where it exceeds 0.05
-   * deg (references.md R7: measured <= 1.5 %; the rest is the G' and
+   * deg (docs/projectile.md sec. 11: measured <= 1.8 %; the rest is the G' and
    * damping forcing of the equation and the averaging window) */
   const double ts[] = {2, 10, 20, 32, 40, 50, 60};
   for (size_t j = 0; j < sizeof ts / sizeof *ts; j++) {
@@ -274,7 +274,7 @@ static void test_asat(void)
   CHECK_OK(run_job(&t, &S), &t.err);
   /* published (ASAT-13 sec. 4.3): TOF 66.67 s, initial axial deceleration
    * 4.45 g; bars 1 % (the atmosphere, Earth rotation and yaw-dependent
-   * Magnus are not stated: references.md R8) */
+   * Magnus are not stated: docs/projectile.md sec. 11) */
   CHECK_REL(result(S, "time_of_flight"), 66.67, 0.01);
   CHECK_REL(result(S, "decel_muzzle"), 4.45, 0.01);
   /* "nearly 31 s" and a maximum yaw of about 1.3 deg near 32 s read off
@@ -284,7 +284,7 @@ static void test_asat(void)
   CHECK(ts > 30.0 && ts < 31.5, "summit at %g s", ts);
   CHECK(ym > 1.2 && ym < 1.4 && tm > 31 && tm < 33.5, "max yaw %g deg at %g s",
         ym, tm);
-  /* the python reference of the notes (scipy DOP853, the same equations):
+  /* a python 6-DOF made for the issue (scipy DOP853, the same equations):
    * TOF 66.437 s, range 17 777.3 m, drift 484.7 m, impact 329.1 m/s,
    * spin 809.0 rad/s. Bars 1e-4 relative (5e-4 for the drift): python
    * interpolates with scipy's PCHIP, coning with GSL's Steffen -- both

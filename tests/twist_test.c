@@ -1,6 +1,6 @@
 /* twist_test.c -- spin from the rifling twist and spin decay
- * (src/ballistics/twist.c): the M107 and seed-deck spins of the notes
- * (references.md R5, theory.md sec. 9) and the spin-decay rate against the
+ * (src/ballistics/twist.c): the M107 and seed-deck spins
+ * (docs/projectile.md sec. 11, docs/projectile.md) and the spin-decay rate against the
  * per-calibre group k_a^-2 C_lp* of the linear theory. */
 #include <math.h>
 #include <gsl/gsl_errno.h>
@@ -21,7 +21,7 @@ static void test_decay(void)
 {
   /* p-dot/p = rho S d^2 V C_lp/(2 I_x) is V/d times p'/p = k_a^-2 C_lp*
    * (bar: rounding); M107 at sea level, C_lp = -0.0105: -3.14e-6 per
-   * calibre (references.md R5) */
+   * calibre (docs/projectile.md sec. 11) */
   const double d = 0.155, S = M_PI * d * d / 4, rho = 1.225, V = 684.0;
   const coning_bal_body b = {43.0, d, S, 0.144, 1.216};
   const double per_cal =
