@@ -196,6 +196,24 @@ static void test_paths(void)
   CHECK(!strcmp(s.f, "off.yaml"), "f = %s (a file, not the word)", s.f);
   CHECK(!strcmp(s.a, "here.yaml"), "--set a = %s", s.a);
   coning_deck_free(d);
+  /* a deck made from another's text (a sweep's case template, named
+   * sweep_case.yaml) keeps the original's directory; its clones too */
+  char dir[64];
+  CHECK_OK(coning_deck_parse(&d, "sweep_case.yaml", text, strlen(text), &err),
+           &err);
+  CHECK(coning_deck_base(d, dir, sizeof dir) == NULL, "no directory");
+  CHECK_OK(coning_deck_set_base(d, "decks/sub", &err), &err);
+  coning_deck *c = NULL;
+  CHECK_OK(coning_deck_clone(&c, d, &err), &err);
+  memset(&s, 0, sizeof s);
+  m = coning_deck_get(c, "parameters");
+  CHECK_OK(coning_deck_bind(c, m, "parameters", tab, 5, CONING_SEC_PARAM, u, &s,
+                            &err),
+           &err);
+  CHECK(!strcmp(s.a, "decks/sub/m.yaml"), "template a = %s", s.a);
+  CHECK(!strcmp(s.c, "/abs/m.yaml") && !strcmp(s.f, "none"), "c, f");
+  coning_deck_free(c);
+  coning_deck_free(d);
   coning_units_free(u);
 }
 
