@@ -300,6 +300,57 @@ static void test_asat(void)
   tcase_close(&t);
 }
 
+/* the end at a given range, and a tabulated atmosphere (the ISA sampled
+ * every 250 m) against the ISA itself */
+static void test_range_and_atmosphere(void)
+{
+  char body[4096];
+  snprintf(body, sizeof body, asat, "1102.57");
+  strcat(body, "run:\n  range_max: 10000\n");
+  tcase t;
+  CHECK(open_deck(&t, body) == 0, "deck: %s", t.err.msg);
+  coning_summary *S;
+  CHECK_OK(run_job(&t, &S), &t.err);
+  /* Newton on x(t) to 1e-12 s: the range to 1e-9 */
+  CHECK_REL(result(S, "range"), 10000.0, 1e-9);
+  CHECK(result(S, "t_reached") < 40 && result(S, "drift") > 0, "at 10 km");
+  coning_summary_free(S);
+  tcase_close(&t);
+
+  char path[] = "/tmp/coning_atm_XXXXXX";
+  int fd = mkstemp(path);
+  FILE *f = fdopen(fd, "w");
+  fputs("# ISA every 250 m\naltitude,rho,T\n", f);
+  for (int i = 0; i <= 40; i++) {
+    coning_air a;
+    coning_isa(250.0 * i - 1000.0, &a);
+    fprintf(f, "%.1f,%.17g,%.17g\n", 250.0 * i - 1000.0, a.rho, a.T);
+  }
+  fclose(f);
+  double r[2];
+  for (int k = 0; k < 2; k++) {
+    /* the atmosphere line rides on the spin's: "p: 1102.57\n  atmosphere:" */
+    char p_atm[256];
+    snprintf(p_atm, sizeof p_atm, "1102.57%s%s", k ? "\n  atmosphere: " : "",
+             k ? path : "");
+    snprintf(body, sizeof body, asat, p_atm);
+    CHECK(open_deck(&t, body) == 0, "deck %d: %s", k, t.err.msg);
+    const coning_projectile_params *pp = t.c.p;
+    CHECK(pp->atm.kind == (k ? CONING_ATMOS_TABLE : CONING_ATMOS_ISA),
+          "atmosphere %d", k);
+    CHECK_OK(run_job(&t, &S), &t.err);
+    r[k] = result(S, "range");
+    coning_summary_free(S);
+    tcase_close(&t);
+  }
+  /* the table's interpolation error in rho is ~1e-6 relative (the
+   * troposphere: atmosphere_test), which moves the range by less than
+   * that: bar 1e-5 */
+  CHECK_REL(r[1], r[0], 1e-5);
+  CHECK(r[1] != r[0], "the table was used");
+  unlink(path);
+}
+
 static void test_table_exit(void)
 {
   /* a table from Mach 0.85 up: the M107 slows to Mach 0.79 near the
@@ -354,6 +405,7 @@ int main(void)
   test_linear();
   test_repose();
   test_asat();
+  test_range_and_atmosphere();
   test_table_exit();
   return check_report("projectile_6dof_test");
 }
