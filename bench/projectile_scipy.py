@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The spinning-shell 6-DOF of projectile_6dof (src/models/projectile_6dof.c)
+"""The spinning-shell 6-DOF of projectile_6dof (src/models/projectile/projectile_6dof.c)
 written the way a user would with scipy: solve_ivp(method="DOP853") on the
 same equations -- McCoy's non-rolling vector form, state (X, V, h, e, path),
 ISA (ISO 2533) with geopotential altitude, the M107 table of

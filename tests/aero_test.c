@@ -1,4 +1,4 @@
-/* aero_test.c -- the coefficient set (src/ballistics/aero.c): the M107
+/* aero_test.c -- the coefficient set (src/models/projectile/aero.c): the M107
  * table as published (Khalil et al. 2009, body axes, rates per q d/2V)
  * converted on input equals the hand-converted table in coning's
  * convention (examples/projectile/m107_aero.csv, conversions in its

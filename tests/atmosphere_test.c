@@ -1,4 +1,4 @@
-/* atmosphere_test.c -- the ISA (src/ballistics/atmosphere.c) against the
+/* atmosphere_test.c -- the ISA (src/models/projectile/atmosphere.c) against the
  * printed standard tables (ISO 2533:1975 / U.S. Standard Atmosphere 1976,
  * values as printed to their last digit), its continuity at the layer
  * boundaries, the geopotential conversion, the refusal outside -5..32 km,

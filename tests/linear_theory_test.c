@@ -1,5 +1,6 @@
-/* linear_theory_test.c -- McCoy's linear theory with drag (src/ballistics/
- * linear_theory.c) against published worked numbers and second methods:
+/* linear_theory_test.c -- McCoy's linear theory with drag
+ * (src/models/projectile/linear_theory.c) against published worked numbers
+ * and second methods:
  *   McCoy, Modern Exterior Ballistics sec. 10.11 (.308 168 gr, every
  *     printed intermediate; docs/projectile.md sec. 11);
  *   McCoy, BRL-MR-3476 Table 5 (5.56 mm SS109/M855, S_g, S_d, lambda per

@@ -1,5 +1,5 @@
 /* projectile_6dof_test.c -- the trajectory model projectile_6dof and the
- * trajectory analysis (src/models/projectile_6dof.c, src/analysis/
+ * trajectory analysis (src/models/projectile/projectile_6dof.c, src/analysis/
  * trajectory.c) against independent expectations:
  *   vacuum: with no aerodynamics the parabola, and the angular momentum
  *     and axis unchanged (closed form; also tests the impact search);

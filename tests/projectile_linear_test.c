@@ -1,5 +1,5 @@
 /* projectile_linear_test.c -- the model projectile_linear (src/models/
- * projectile_linear.c, projectile_common.c) through decks: the integrated
+ * projectile_linear.c, projectile.c) through decks: the integrated
  * equation against the closed-form epicycle of the exact roots (references
  * R1: global error ~ rtol), its Jacobian against differences of its
  * right-hand side, seed 003's missile_linear as the case C_D = g = 0 (R10),

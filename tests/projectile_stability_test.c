@@ -1,5 +1,5 @@
 /* projectile_stability_test.c -- the analysis projectile_stability
- * (src/analysis/projectile_stability.c) run without files on decks: the
+ * (src/analysis/projectile/projectile_stability.c) run without files on decks: the
  * boundaries it finds by sweeping the exact roots agree with the criterion
  * 1/S_g = S_d(2 - S_d) solved in closed form (exact for E = 0: bar 1e-10,
  * Brent to 1e-14), the gyroscopic limit is S_g = 1, the LAPACK eigenvalues

@@ -1,4 +1,4 @@
-/* table_test.c -- CSV tables and their interpolation (src/ballistics/
+/* table_test.c -- CSV tables and their interpolation (src/core/
  * table.c): the reader's messages name file:line:col, Steffen is monotone
  * where a natural spline overshoots, each method reproduces what it must
  * exactly (linear data, constants, the knots), and the fall-backs for short

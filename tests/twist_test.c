@@ -1,5 +1,5 @@
 /* twist_test.c -- spin from the rifling twist and spin decay
- * (src/ballistics/twist.c): the M107 and seed-deck spins
+ * (src/models/projectile/twist.c): the M107 and seed-deck spins
  * (docs/projectile.md sec. 11, docs/projectile.md) and the spin-decay rate against the
  * per-calibre group k_a^-2 C_lp* of the linear theory. */
 #include <math.h>

@@ -15,6 +15,9 @@
 #include "coning/output.h"
 #include "coning/plot.h"
 #include "coning/rate.h"
+#include "coning/run.h"
+#include "coning/sweep.h"
+#include "coning/sweep_map.h"
 #include "coning/table.h"
 #include "coning/units.h"
 #endif
