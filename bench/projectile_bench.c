@@ -49,7 +49,7 @@ int main(int argc, char **argv)
   const int reps = argc > 1 ? atoi(argv[1]) : 20;
   const char *deck = argc > 2 ? argv[2]
                               : CONING_BENCH_SOURCE_DIR
-      "/examples/projectile/m107_charge8.yaml";
+                         "/examples/projectile/m107_charge8.yaml";
   coning_init();
   coning_err err;
   coning_units *u = coning_units_alloc(&err);
@@ -87,7 +87,8 @@ int main(int argc, char **argv)
     }
     t_job[r] = now_s() - t0;
     cJSON *res = coning_summary_results(S);
-#define RV(k) cJSON_GetObjectItem(cJSON_GetObjectItem(res, k), "value")->valuedouble
+#define RV(k)                                                                  \
+  cJSON_GetObjectItem(cJSON_GetObjectItem(res, k), "value")->valuedouble
     tof = RV("time_of_flight"), range = RV("range"), drift = RV("drift");
     nfev = RV("rhs_evaluations");
 #undef RV
