@@ -1,7 +1,10 @@
 /* coning/coning.h -- the whole public API. */
 #ifndef CONING_CONING_H
 #define CONING_CONING_H
+#include "coning/aero.h"
 #include "coning/analysis.h"
+#include "coning/atmosphere.h"
+#include "coning/ballistics.h"
 #include "coning/clock.h"
 #include "coning/deck.h"
 #include "coning/err.h"
@@ -16,5 +19,6 @@
 #include "coning/run.h"
 #include "coning/sweep.h"
 #include "coning/sweep_map.h"
+#include "coning/table.h"
 #include "coning/units.h"
 #endif
