@@ -29,6 +29,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 find_library(UDUNITS2_LIB udunits2 REQUIRED)
 find_path(UDUNITS2_INC udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
@@ -52,7 +53,8 @@ target_include_directories(coning PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${UDUNITS2_INC})
 target_link_libraries(coning PUBLIC PkgConfig::GSL PkgConfig::CJSON m
   PRIVATE PkgConfig::YAML PkgConfig::PLPLOT PkgConfig::LAPACKE
-          PkgConfig::OPENBLAS ${UDUNITS2_LIB} OpenMP::OpenMP_C Threads::Threads)
+          PkgConfig::OPENBLAS PkgConfig::NETCDF ${UDUNITS2_LIB} OpenMP::OpenMP_C
+          Threads::Threads)
 target_compile_definitions(coning PRIVATE CONING_VERSION="${PROJECT_VERSION}")
 if(CONING_WITH_MPI AND MPI_C_FOUND)
   target_link_libraries(coning PRIVATE MPI::MPI_C)

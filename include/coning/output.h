@@ -77,6 +77,25 @@ void coning_outdir_abandon(coning_outdir *o);
 int coning_outdir_interrupt(coning_outdir *o, const char *name,
                             const char *text, coning_err *err);
 
+/* ---- what is written beside each CSV ------------------------------------
+ * CONING_OUT_COLUMNS (on by default): DIR/name.columns.json, the CSV's
+ * description (docs/outputs.md): per column its label (the CSV header),
+ * name, unit (udunits2), meaning, and the SI unit and factor to it.
+ * CONING_OUT_NETCDF: DIR/stem.nc, the same columns as netCDF-4 variables
+ * with CF attributes (units, long_name) along one dimension (t for a time
+ * series, else row). */
+enum { CONING_OUT_COLUMNS = 1u << 0, CONING_OUT_NETCDF = 1u << 1 };
+void coning_outdir_set_formats(coning_outdir *o, unsigned formats);
+unsigned coning_outdir_formats(const coning_outdir *o);
+/* The units system that converts a column's unit to SI in columns.json
+ * (to_si); without one only the unit is written. Not owned. */
+struct coning_units;
+void coning_outdir_set_units(coning_outdir *o, const struct coning_units *u);
+/* Where the committed file name is now (the stage while the run goes on,
+ * else DIR/name), into buf; NULL if there is none. */
+const char *coning_outdir_committed(coning_outdir *o, const char *name,
+                                    char *buf, size_t len);
+
 /* ---- files ------------------------------------------------------------- */
 
 /* Open DIR/name for writing through a temporary. */
@@ -106,11 +125,25 @@ int coning_csv_open_text(coning_outdir *o, const char *name, size_t ncols,
                          const char *const names[], const char *const units[],
                          const char *text_name, coning_csv **csv,
                          coning_err *err);
+/* The same with ntext trailing text columns (labels instead of integer
+ * codes); rows: coning_csv_row_texts. */
+int coning_csv_open_texts(coning_outdir *o, const char *name, size_t ncols,
+                          const char *const names[], const char *const units[],
+                          size_t ntext, const char *const text_names[],
+                          coning_csv **csv, coning_err *err);
+/* Meanings of the columns for name.columns.json: docs[0..ncols+ntext-1]
+ * (numeric columns first, then the text columns), each one line; NULL
+ * entries leave a column undescribed. Copied. */
+int coning_csv_describe(coning_csv *csv, const char *const docs[],
+                        coning_err *err);
 /* Write one row of ncols values ("%.10g"); non-finite written as nan. */
 int coning_csv_row(coning_csv *csv, const double v[], coning_err *err);
 /* Write one row with an extra trailing text column (sweep error rows). */
 int coning_csv_row_text(coning_csv *csv, const double v[], const char *text,
                         coning_err *err);
+/* One row of a CSV with ntext text columns. */
+int coning_csv_row_texts(coning_csv *csv, const double v[],
+                         const char *const text[], coning_err *err);
 int coning_csv_flush(coning_csv *csv, coning_err *err);
 int coning_csv_commit(coning_csv *csv, coning_err *err);
 void coning_csv_discard(coning_csv *csv);
@@ -147,7 +180,17 @@ void coning_summary_result_text(coning_summary *s, const char *name,
 /* A named array of numbers under results. */
 void coning_summary_result_array(coning_summary *s, const char *name,
                                  const double *v, size_t n, const char *unit);
-/* Write pretty-printed JSON to DIR/name through a temporary. */
+/* JSON numbers, NaN and infinities (docs/outputs.md): a finite number is a
+ * JSON number; NaN, +inf and -inf are the strings "NaN", "Infinity" and
+ * "-Infinity" (what float() in Python, Number() in JavaScript and
+ * str2double in MATLAB read back); null is "not given" (an optional
+ * parameter left out); a key that is absent was not computed.
+ * coning_json_number keeps a non-finite value; coning_json_print encodes
+ * it so (cJSON alone would print null). cJSON_free the text. */
+struct cJSON *coning_json_number(double v);
+char *coning_json_print(const struct cJSON *j, int pretty);
+/* Write pretty-printed JSON to DIR/name through a temporary (numbers as
+ * coning_json_print). */
 int coning_summary_write(coning_summary *s, coning_outdir *o, const char *name,
                          coning_err *err);
 

@@ -192,10 +192,19 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
   if (!tt) return coning_errf(err, CONING_ENOMEM, "out of memory");
   double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr;
   static const char *const names[] = {"t", "cone", "rate", "time_constant"};
-  const char *units[] = {"s", m->outputs[m->cone_output].disp, "1/s", "min"};
+  /* time constant in s, the unit of summary.json's time_constant_* (it was
+   * min here: one unit per quantity across a run's files, issue 14); the
+   * plot keeps minutes, the paper's */
+  const char *units[] = {"s", m->outputs[m->cone_output].disp, "1/s", "s"};
+  static const char *const docs[] = {
+      "middle of the fitting window (fit_cycles whole nutation cycles)",
+      "cycle-mean cone angle over the window",
+      "local coning rate: slope of ln(cone) over the window (+ growth)",
+      "signed time constant 1/rate (+ growth, - decay)"};
   coning_csv *csv;
   int rc =
       coning_csv_open(job->out, "coning_rate.csv", 4, names, units, &csv, err);
+  if (!rc) rc = coning_csv_describe(csv, docs, err);
   for (size_t k = 0; k < nr && !rc; k++) {
     double r, cm, t0, t1;
     coning_rate_fit(x->rate, k, k + win, &r, &cm);
@@ -205,7 +214,7 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
     cc[k] = cm * scale;
     rr[k] = r;
     tc[k] = (r > 0 ? 1.0 : -1.0) / fabs(r) / 60.0;
-    double row[4] = {tt[k], cc[k], rr[k], tc[k]};
+    double row[4] = {tt[k], cc[k], rr[k], (r > 0 ? 1.0 : -1.0) / fabs(r)};
     rc = coning_csv_row(csv, row, err);
   }
   rc = coning_csv_end(csv, rc, err);
@@ -279,7 +288,8 @@ static int sim_run(coning_job *job, coning_err *err)
                          : m->outputs[i].unit;
     }
     if ((rc = coning_csv_open(job->out, "timeseries.csv", nc, names, units,
-                              &x.csv, err)))
+                              &x.csv, err)) ||
+        (rc = coning_model_csv_describe(x.csv, m, nc - 1, err)))
       goto out;
     if (s->plots) {
       const int *pl = m->plot_outputs;

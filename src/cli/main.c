@@ -233,7 +233,7 @@ static int load_case(const char *path, char **sets, int nsets, coning_units **u,
 typedef struct {
   const char *cmd, *deck, *outdir;
   char **sets;
-  int nsets, quiet, threads, resume;
+  int nsets, quiet, threads, resume, netcdf;
   unsigned long long max_output;
   int max_output_given;
 } cli_args;
@@ -306,6 +306,8 @@ static int parse_args(int argc, char **argv, cli_args *a)
       a->quiet = 1;
     } else if (!strcmp(arg, "--resume")) {
       a->resume = 1;
+    } else if (!strcmp(arg, "--netcdf")) {
+      a->netcdf = 1;
     } else if (arg[0] == '-' && arg[1]) {
       return usage_error("unknown option \"%s\"%s", arg, "");
     } else if (!a->deck) {
@@ -590,6 +592,10 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
     goto done;
   }
   coning_outdir_set_limit(out, limit);
+  coning_outdir_set_units(out, c->units);
+  if (a->netcdf)
+    coning_outdir_set_formats(out,
+                              coning_outdir_formats(out) | CONING_OUT_NETCDF);
   if ((rc = protect_inputs(out, c, a->deck, err))) goto done;
   /* all input checked: only now is the directory touched */
   if (rank == 0) rc = coning_outdir_begin(out, err);

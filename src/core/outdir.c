@@ -90,7 +90,37 @@ coning_outdir *coning_outdir_alloc(const char *dir, coning_err *err)
     o->dir[n - 1] = '\0';
   pthread_mutex_init(&o->mu, NULL);
   o->lock_fd = -1;
+  o->formats = CONING_OUT_COLUMNS;
   return o;
+}
+
+void coning_outdir_set_formats(coning_outdir *o, unsigned formats)
+{
+  o->formats = formats;
+}
+
+unsigned coning_outdir_formats(const coning_outdir *o)
+{
+  return o->formats;
+}
+
+void coning_outdir_set_units(coning_outdir *o, const struct coning_units *u)
+{
+  o->units = u;
+}
+
+const char *coning_outdir_committed(coning_outdir *o, const char *name,
+                                    char *buf, size_t len)
+{
+  pthread_mutex_lock(&o->mu);
+  const int staged =
+      o->state == OUTDIR_BEGUN && coning__strlist_has(&o->staged, name);
+  if (staged)
+    snprintf(buf, len, "%s/%s", o->stage, name);
+  else
+    snprintf(buf, len, "%s/%s", o->dir, name);
+  pthread_mutex_unlock(&o->mu);
+  return access(buf, F_OK) == 0 ? buf : NULL;
 }
 
 void coning_outdir_free(coning_outdir *o)

@@ -179,7 +179,91 @@ struct coning_csv {
   FILE *f;
   size_t ncols;
   unsigned long long pending; /* bytes written, not yet counted */
+  /* the description (columns.c) and the netCDF mirror (ncout.c) */
+  coning_outdir *o;
+  char *name;
+  size_t ntext;
+  char **label, **cname, **unit, **doc; /* ncols + ntext each */
+  unsigned long long nrows;
+  coning__nc *nc;
 };
+
+/* columns.c: DIR/name.columns.json for these columns */
+int coning__columns_write(coning_outdir *o, const char *csvname, size_t ncols,
+                          size_t ntext, char *const label[], char *const name[],
+                          char *const unit[], char *const doc[],
+                          unsigned long long nrows, coning_err *err);
+
+static void csv_free(coning_csv *c)
+{
+  const size_t n = c->ncols + c->ntext;
+  for (size_t i = 0; i < n; i++) {
+    if (c->label) free(c->label[i]);
+    if (c->cname) free(c->cname[i]);
+    if (c->unit) free(c->unit[i]);
+    if (c->doc) free(c->doc[i]);
+  }
+  free(c->label), free(c->cname), free(c->unit), free(c->doc);
+  free(c->name);
+  free(c);
+}
+
+static char *dup0(const char *s)
+{
+  return strdup(s ? s : "");
+}
+
+/* Keep the columns for the description and open the netCDF mirror. */
+static int csv_keep(coning_csv *c, const char *name, const char *const names[],
+                    const char *const units[], const char *const text_names[],
+                    coning_err *err)
+{
+  const size_t n = c->ncols + c->ntext;
+  c->name = strdup(name);
+  c->label = calloc(n ? n : 1, sizeof *c->label);
+  c->cname = calloc(n ? n : 1, sizeof *c->cname);
+  c->unit = calloc(n ? n : 1, sizeof *c->unit);
+  c->doc = calloc(n ? n : 1, sizeof *c->doc);
+  if (!c->name || !c->label || !c->cname || !c->unit || !c->doc)
+    return coning_errf(err, CONING_ENOMEM, "out of memory");
+  for (size_t i = 0; i < n; i++) {
+    char lab[160];
+    const int text = i >= c->ncols;
+    const char *nm = text ? text_names[i - c->ncols] : names[i];
+    const char *u = text ? "" : units ? units[i] : "";
+    if (!text && (!u || !*u)) u = "1";
+    c->label[i] = dup0(text ? nm : coning_csv_label(nm, u, lab, sizeof lab));
+    c->cname[i] = dup0(nm);
+    c->unit[i] = dup0(u);
+    c->doc[i] = dup0("");
+    if (!c->label[i] || !c->cname[i] || !c->unit[i] || !c->doc[i])
+      return coning_errf(err, CONING_ENOMEM, "out of memory");
+  }
+  return CONING_OK;
+}
+
+int coning_csv_describe(coning_csv *c, const char *const docs[],
+                        coning_err *err)
+{
+  for (size_t i = 0; i < c->ncols + c->ntext; i++) {
+    if (!docs[i]) continue;
+    char *d = strdup(docs[i]);
+    if (!d) return coning_errf(err, CONING_ENOMEM, "out of memory");
+    free(c->doc[i]);
+    c->doc[i] = d;
+  }
+  return CONING_OK;
+}
+
+/* The netCDF mirror starts with the first row, once the meanings are
+ * known (coning_csv_describe comes after open). */
+static int csv_nc(coning_csv *c, coning_err *err)
+{
+  if (c->nc || c->nrows || !(c->o->formats & CONING_OUT_NETCDF))
+    return CONING_OK;
+  return coning__nc_open(c->o, c->name, c->ncols, c->ntext, c->cname, c->unit,
+                         c->doc, &c->nc, err);
+}
 
 /* Count what was written against the run's output limit, a megabyte at a
  * time (the limit is checked as the file grows, not after 4 GB). */
@@ -240,7 +324,7 @@ int coning_csv_open(coning_outdir *o, const char *name, size_t ncols,
                     const char *const names[], const char *const units[],
                     coning_csv **out, coning_err *err)
 {
-  return coning_csv_open_text(o, name, ncols, names, units, NULL, out, err);
+  return coning_csv_open_texts(o, name, ncols, names, units, 0, NULL, out, err);
 }
 
 int coning_csv_open_text(coning_outdir *o, const char *name, size_t ncols,
@@ -248,22 +332,39 @@ int coning_csv_open_text(coning_outdir *o, const char *name, size_t ncols,
                          const char *text_name, coning_csv **out,
                          coning_err *err)
 {
+  const char *const tn[1] = {text_name};
+  return coning_csv_open_texts(o, name, ncols, names, units, text_name ? 1 : 0,
+                               tn, out, err);
+}
+
+int coning_csv_open_texts(coning_outdir *o, const char *name, size_t ncols,
+                          const char *const names[], const char *const units[],
+                          size_t ntext, const char *const text_names[],
+                          coning_csv **out, coning_err *err)
+{
   *out = NULL;
   coning_csv *c = calloc(1, sizeof *c);
   if (!c) return coning_errf(err, CONING_ENOMEM, "out of memory");
+  c->o = o;
+  c->ncols = ncols;
+  c->ntext = ntext;
+  if (csv_keep(c, name, names, units, text_names, err)) {
+    csv_free(c);
+    return err->code;
+  }
   if (coning_outfile_open(o, name, &c->file, err)) {
-    free(c);
+    csv_free(c);
     return err->code;
   }
   c->f = coning_outfile_stream(c->file);
-  c->ncols = ncols;
   for (size_t i = 0; i < ncols; i++) {
     char lab[160];
     fprintf(
         c->f, "%s%s", i ? "," : "",
         coning_csv_label(names[i], units ? units[i] : NULL, lab, sizeof lab));
   }
-  if (text_name) fprintf(c->f, ",%s", text_name);
+  for (size_t j = 0; j < ntext; j++)
+    fprintf(c->f, ",%s", text_names[j]);
   fputc('\n', c->f);
   *out = c;
   return CONING_OK;
@@ -291,6 +392,11 @@ static int put_value(FILE *f, double v)
 
 int coning_csv_row(coning_csv *c, const double v[], coning_err *err)
 {
+  if (c->ntext) return coning_csv_row_texts(c, v, NULL, err);
+  if ((c->o->formats & CONING_OUT_NETCDF) &&
+      (csv_nc(c, err) || (c->nc && coning__nc_row(c->nc, v, NULL, err))))
+    return err->code;
+  c->nrows++;
   int n = 1;
   for (size_t i = 0; i < c->ncols; i++) {
     if (i) fputc(',', c->f), n++;
@@ -305,17 +411,31 @@ int coning_csv_row(coning_csv *c, const double v[], coning_err *err)
 int coning_csv_row_text(coning_csv *c, const double v[], const char *text,
                         coning_err *err)
 {
+  const char *const t[1] = {text};
+  return coning_csv_row_texts(c, v, t, err);
+}
+
+int coning_csv_row_texts(coning_csv *c, const double v[],
+                         const char *const text[], coning_err *err)
+{
+  if ((c->o->formats & CONING_OUT_NETCDF) &&
+      (csv_nc(c, err) || (c->nc && coning__nc_row(c->nc, v, text, err))))
+    return err->code;
+  c->nrows++;
   for (size_t i = 0; i < c->ncols; i++) {
     if (i) fputc(',', c->f);
     csv_count(c, put_value(c->f, v[i]) + 1, NULL);
   }
-  fputc(',', c->f);
-  fputc('"', c->f);
-  for (const char *s = text ? text : ""; *s; s++) {
-    if (*s == '"') fputc('"', c->f);
-    fputc(*s == '\n' ? ' ' : *s, c->f);
+  for (size_t j = 0; j < c->ntext; j++) {
+    if (c->ncols || j) fputc(',', c->f);
+    fputc('"', c->f);
+    for (const char *s = text && text[j] ? text[j] : ""; *s; s++) {
+      if (*s == '"') fputc('"', c->f);
+      fputc(*s == '\n' ? ' ' : *s, c->f);
+    }
+    fputc('"', c->f);
   }
-  if (fputs("\"\n", c->f) == EOF)
+  if (fputc('\n', c->f) == EOF)
     return coning_errf(err, CONING_EIO, "CSV write failed: %s",
                        strerror(errno));
   return CONING_OK;
@@ -331,8 +451,25 @@ int coning_csv_flush(coning_csv *c, coning_err *err)
 
 int coning_csv_commit(coning_csv *c, coning_err *err)
 {
-  int rc = coning_outfile_commit(c->file, err);
-  free(c);
+  int rc = CONING_OK;
+  /* a CSV without rows still gets its netCDF file (empty dimension) */
+  if (c->o->formats & CONING_OUT_NETCDF) rc = csv_nc(c, err);
+  if (!rc)
+    rc = coning_outfile_commit(c->file, err);
+  else
+    coning_outfile_discard(c->file);
+  c->file = NULL;
+  if (c->nc) {
+    if (!rc)
+      rc = coning__nc_commit(c->nc, err);
+    else
+      coning__nc_discard(c->nc);
+    c->nc = NULL;
+  }
+  if (!rc && (c->o->formats & CONING_OUT_COLUMNS))
+    rc = coning__columns_write(c->o, c->name, c->ncols, c->ntext, c->label,
+                               c->cname, c->unit, c->doc, c->nrows, err);
+  csv_free(c);
   return rc;
 }
 
@@ -340,7 +477,8 @@ void coning_csv_discard(coning_csv *c)
 {
   if (!c) return;
   coning_outfile_discard(c->file);
-  free(c);
+  coning__nc_discard(c->nc);
+  csv_free(c);
 }
 
 int coning_csv_end(coning_csv *c, int rc, coning_err *err)
@@ -387,10 +525,43 @@ cJSON *coning_summary_results(coning_summary *s)
   return r;
 }
 
-/* JSON has no NaN or infinity; they become null. */
+/* Non-finite values are kept here and encoded as strings when printed
+ * (coning_json_print). */
 static cJSON *num(double v)
 {
-  return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
+  return cJSON_CreateNumber(v);
+}
+
+cJSON *coning_json_number(double v)
+{
+  return cJSON_CreateNumber(v);
+}
+
+static int encode_nonfinite(cJSON *it)
+{
+  for (; it; it = it->next) {
+    if (cJSON_IsNumber(it) && !isfinite(it->valuedouble)) {
+      const double v = it->valuedouble;
+      char *t = strdup(isnan(v) ? "NaN" : v > 0 ? "Infinity" : "-Infinity");
+      if (!t) return -1;
+      it->type = cJSON_String; /* freed by cJSON_Delete */
+      it->valuestring = t;
+    } else if (it->child && encode_nonfinite(it->child)) {
+      return -1;
+    }
+  }
+  return 0;
+}
+
+char *coning_json_print(const cJSON *j, int pretty)
+{
+  cJSON *d = cJSON_Duplicate(j, 1);
+  if (!d) return NULL;
+  char *t = NULL;
+  if (!encode_nonfinite(d))
+    t = pretty ? cJSON_Print(d) : cJSON_PrintUnformatted(d);
+  cJSON_Delete(d);
+  return t;
 }
 
 void coning_summary_result(coning_summary *s, const char *name, double value,
@@ -429,7 +600,7 @@ void coning_summary_result_array(coning_summary *s, const char *name,
 int coning_summary_write(coning_summary *s, coning_outdir *o, const char *name,
                          coning_err *err)
 {
-  char *text = cJSON_Print(s->root);
+  char *text = coning_json_print(s->root, 1);
   if (!text) return coning_errf(err, CONING_ENOMEM, "summary: out of memory");
   coning_outfile *f;
   int rc = coning_outfile_open(o, name, &f, err);

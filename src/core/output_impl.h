@@ -39,7 +39,9 @@ struct coning_outdir {
   size_t nprot;
   coning_outfile **open; /* files not yet committed or discarded */
   size_t nopen, capopen;
-  unsigned long long limit, total; /* bytes; limit 0: none */
+  unsigned long long limit, total;  /* bytes; limit 0: none */
+  unsigned formats;                 /* CONING_OUT_* beside every CSV */
+  const struct coning_units *units; /* for columns.json's to_si, or NULL */
 };
 
 struct coning_outfile {
@@ -57,5 +59,17 @@ int coning__strlist_has(const strlist *l, const char *s);
  * o->mu. */
 int coning__outdir_account(coning_outdir *o, unsigned long long n,
                            coning_err *err);
+
+/* ---- the netCDF mirror of a CSV (ncout.c) ----------------------------- */
+typedef struct coning__nc coning__nc;
+/* DIR/stem.nc for the CSV DIR/csvname: ncols numeric and ntext text
+ * columns, each with its name, unit and meaning (NULL or "": none). */
+int coning__nc_open(coning_outdir *o, const char *csvname, size_t ncols,
+                    size_t ntext, char *const name[], char *const unit[],
+                    char *const doc[], coning__nc **out, coning_err *err);
+int coning__nc_row(coning__nc *nc, const double v[], const char *const text[],
+                   coning_err *err);
+int coning__nc_commit(coning__nc *nc, coning_err *err);
+void coning__nc_discard(coning__nc *nc);
 
 #endif

@@ -263,9 +263,11 @@ int coning_job_run(coning_job *job, coning_err *err)
   return job->c->analysis->run(job, err);
 }
 
+/* A parameter: NaN is an optional value not given (null); infinities are
+ * kept (printed as "Infinity", docs/outputs.md). */
 static cJSON *num(double v)
 {
-  return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
+  return isnan(v) ? cJSON_CreateNull() : coning_json_number(v);
 }
 
 static void add_params(cJSON *obj, const coning_param *tab, size_t n,
@@ -334,7 +336,8 @@ void coning_summary_case(coning_summary *s, const coning_case *c)
     const coning_quantity *q = &c->model->derived[i];
     cJSON *o = cJSON_CreateObject();
     cJSON_AddItemToObject(
-        o, "value", num(*(const double *)((const char *)c->p + q->offset)));
+        o, "value",
+        coning_json_number(*(const double *)((const char *)c->p + q->offset)));
     cJSON_AddStringToObject(o, "unit", q->unit);
     cJSON_AddItemToObject(dv, q->name, o);
   }
