@@ -78,6 +78,13 @@ typedef struct {
   int nthreads; /* sweeps: 0 = all cores */
   int resume;   /* sweeps: continue a killed run */
   int mpi;      /* sweeps: split cases across MPI ranks */
+  /* sweeps, --shard I/N: run only the cases k with k mod nshards == shard
+   * and journal them (no results.csv); nshards 0: all cases */
+  int shard, nshards;
+  /* sweeps, `coning merge`: the output directories of the shards, whose
+   * journals together hold every case: results as one run would write */
+  const char *const *merge;
+  size_t nmerge;
   /* May be NULL. Non-zero (set from another thread, e.g. on SIGINT): stop
    * soon. Sweeps start no further case and return CONING_EINTR with what
    * finished journaled; other analyses run on (the CLI ends them). */

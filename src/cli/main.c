@@ -32,7 +32,11 @@ static void usage(FILE *f)
 {
   fputs("usage: coning run DECK --out DIR [--set path.to.key=value]... "
         "[--quiet] [--threads N] [--resume] [--max-output SIZE]\n"
+        "                   [--netcdf] [--progress plain|json|tty|none] "
+        "[--shard I/N]\n"
         "         (--set 'path=[a, b]' sets a list)\n"
+        "       coning merge DECK --out DIR SHARD_DIR... (the --out of every "
+        "--shard run)\n"
         "       coning check DECK [--set path.to.key=value]...\n"
         "       coning models [NAME | --brief]\n"
         "       coning analyses\n"
@@ -40,15 +44,59 @@ static void usage(FILE *f)
         f);
 }
 
+/* --progress: how progress is shown. TTY: one line redrawn on a terminal
+ * (the default there); PLAIN and JSON: a line per second at most, and the
+ * last (100 %), for logs, notebooks and job schedulers; NONE: nothing (the
+ * default when stderr is not a terminal). */
+enum { PROGRESS_NONE = 0, PROGRESS_TTY, PROGRESS_PLAIN, PROGRESS_JSON };
+
 typedef struct {
   double t0, last;
   int tty;
+  int mode;         /* PROGRESS_* */
+  double last_frac; /* the last line printed, to print 100 % once */
 } progress_state;
+
+static void progress_line(progress_state *s, double t, double frac,
+                          const char *what)
+{
+  const double el = t - s->t0;
+  const double eta = frac > 0 ? el * (1 - frac) / frac : -1;
+  if (s->mode == PROGRESS_PLAIN) {
+    if (eta >= 0)
+      fprintf(stderr, "progress %s %.4f elapsed_s %.3f eta_s %.3f\n", what,
+              frac, el, eta);
+    else
+      fprintf(stderr, "progress %s %.4f elapsed_s %.3f eta_s -\n", what, frac,
+              el);
+  } else {
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "event", "progress");
+    cJSON_AddStringToObject(o, "what", what);
+    cJSON_AddNumberToObject(o, "fraction", frac);
+    cJSON_AddNumberToObject(o, "elapsed_s", el);
+    if (eta >= 0)
+      cJSON_AddNumberToObject(o, "eta_s", eta);
+    else
+      cJSON_AddNullToObject(o, "eta_s");
+    char *txt = cJSON_PrintUnformatted(o);
+    if (txt) fprintf(stderr, "%s\n", txt);
+    cJSON_free(txt);
+    cJSON_Delete(o);
+  }
+  fflush(stderr);
+}
 
 static void progress(void *vp, double frac, const char *what)
 {
   progress_state *s = vp;
   double t = coning_clock();
+  if (s->mode == PROGRESS_PLAIN || s->mode == PROGRESS_JSON) {
+    if (frac >= 1.0 ? s->last_frac >= 1.0 : t - s->last < 1.0) return;
+    s->last = t, s->last_frac = frac;
+    progress_line(s, t, frac, what);
+    return;
+  }
   if (t - s->last < 0.2 && frac < 1.0) return;
   s->last = t;
   const double el = t - s->t0;
@@ -234,6 +282,10 @@ typedef struct {
   const char *cmd, *deck, *outdir;
   char **sets;
   int nsets, quiet, threads, resume, netcdf;
+  int progress;       /* PROGRESS_*, or -1: not given */
+  int shard, nshards; /* --shard I/N; nshards 0: not given */
+  const char **merge; /* coning merge: the shards' directories */
+  size_t nmerge;
   unsigned long long max_output;
   int max_output_given;
 } cli_args;
@@ -270,7 +322,7 @@ static const char *opt_value(int argc, char **argv, int *i, const char *opt,
 
 static int parse_args(int argc, char **argv, cli_args *a)
 {
-  const int run = !strcmp(a->cmd, "run");
+  const int run = !strcmp(a->cmd, "run") || !strcmp(a->cmd, "merge");
   for (int i = 2; i < argc; i++) {
     const char *arg = argv[i], *v;
     int missing;
@@ -302,6 +354,32 @@ static int parse_args(int argc, char **argv, cli_args *a)
                            "or 3e9 (bytes), or none, got \"%s\"%s",
                            missing ? "" : v, "");
       a->max_output_given = 1;
+    } else if ((v = opt_value(argc, argv, &i, "--shard", &missing))) {
+      char *e1 = NULL, *e2 = NULL;
+      errno = 0;
+      long si = missing ? -1 : strtol(v, &e1, 10);
+      long sn = (!missing && *e1 == '/') ? strtol(e1 + 1, &e2, 10) : 0;
+      if (missing || !isdigit((unsigned char)v[0]) || *e1 != '/' ||
+          !isdigit((unsigned char)e1[1]) || *e2 || errno || sn < 1 ||
+          sn > 1000000)
+        return usage_error("--shard: expected I/N, shard I (0 to N-1) of N "
+                           "(e.g. --shard 0/3), got \"%s\"%s",
+                           missing ? "" : v, "");
+      if (si >= sn)
+        return usage_error("--shard %s: the shard index is out of range: "
+                           "shards of a split into N are numbered 0 to N-1%s",
+                           v, "");
+      a->shard = (int)si, a->nshards = (int)sn;
+    } else if ((v = opt_value(argc, argv, &i, "--progress", &missing))) {
+      if (missing || (strcmp(v, "plain") && strcmp(v, "json") &&
+                      strcmp(v, "tty") && strcmp(v, "none")))
+        return usage_error("--progress: expected plain, json, tty or none, "
+                           "got \"%s\"%s",
+                           missing ? "" : v, "");
+      a->progress = !strcmp(v, "plain")  ? PROGRESS_PLAIN
+                    : !strcmp(v, "json") ? PROGRESS_JSON
+                    : !strcmp(v, "tty")  ? PROGRESS_TTY
+                                         : PROGRESS_NONE;
     } else if (!strcmp(arg, "--quiet") || !strcmp(arg, "-q")) {
       a->quiet = 1;
     } else if (!strcmp(arg, "--resume")) {
@@ -312,12 +390,19 @@ static int parse_args(int argc, char **argv, cli_args *a)
       return usage_error("unknown option \"%s\"%s", arg, "");
     } else if (!a->deck) {
       a->deck = arg;
+    } else if (!strcmp(a->cmd, "merge")) {
+      a->merge[a->nmerge++] = arg;
     } else {
       return usage_error("more than one deck given (\"%s\", \"%s\")", a->deck,
                          arg);
     }
   }
   if (!a->deck) return usage_error("no deck given%s%s", "", "");
+  if (!strcmp(a->cmd, "merge") && (!a->nmerge || a->nshards || a->resume))
+    return usage_error("merge: expected coning merge DECK --out DIR "
+                       "SHARD_DIR... (the --out of every `coning run DECK "
+                       "--shard I/N`)%s%s",
+                       a->nmerge ? ", without --shard or --resume" : "", "");
   if (run && !a->outdir)
     return usage_error("run needs --out DIR (the output directory)%s%s", "",
                        "");
@@ -557,6 +642,11 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
   const char *an = c->analysis->name;
   /* only the sweep analysis resumes and splits work across ranks */
   const int is_sweep = !strcmp(an, "sweep");
+  if ((a->nshards || a->nmerge) && !is_sweep)
+    return coning_errf(err, CONING_EINPUT,
+                       "%s splits a sweep's cases; analysis \"%s\" is one "
+                       "run (only analysis: sweep has cases to split)",
+                       a->nmerge ? "merge" : "--shard", an);
   if (a->resume && !is_sweep)
     return coning_errf(err, CONING_EINPUT,
                        "--resume continues a killed sweep; analysis \"%s\" "
@@ -615,8 +705,14 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
   memset(&pb, 0, sizeof pb);
   pthread_mutex_init(&pb.seen.mu, NULL);
   pb.seen.frac = -1;
-  pb.show = (progress_state){coning_clock(), 0, isatty(2)};
-  pb.print = !a->quiet && pb.show.tty && rank == 0;
+  pb.show = (progress_state){coning_clock(), 0, isatty(2), 0, -1};
+  pb.show.mode = a->progress >= 0 ? a->progress
+                 : pb.show.tty    ? PROGRESS_TTY
+                                  : PROGRESS_NONE;
+  /* --quiet silences the terminal line, not progress asked for by name */
+  pb.print = pb.show.mode != PROGRESS_NONE && rank == 0 &&
+             !(a->quiet && pb.show.mode == PROGRESS_TTY && a->progress < 0);
+  pb.show.tty = pb.show.mode == PROGRESS_TTY;
   watcher w;
   memset(&w, 0, sizeof w);
   w.out = rank == 0 ? out : NULL;
@@ -634,13 +730,17 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
                     .progress_ctx = &pb,
                     .nthreads = a->threads,
                     .resume = a->resume,
+                    .shard = a->shard,
+                    .nshards = a->nshards,
+                    .merge = a->merge,
+                    .nmerge = a->nmerge,
                     .mpi = mpi,
                     .cancel = &w.cancel};
   const double t0 = coning_clock();
   rc = coning_job_run(&job, err);
   watch_stop(&w); /* from here on no signal ends the run under us */
   free(w.snapshot);
-  if (pb.print) fputs("\n", stderr);
+  if (pb.print && pb.show.mode == PROGRESS_TTY) fputs("\n", stderr);
   int signo = w.signo;
   if (signo && rc == CONING_EINTR) {
     char msg[300];
@@ -721,7 +821,7 @@ int main(int argc, char **argv)
   }
   if (!strcmp(cmd, "models")) return cmd_models(argc > 2 ? argv[2] : NULL);
   if (!strcmp(cmd, "analyses")) return cmd_analyses();
-  if (strcmp(cmd, "run") && strcmp(cmd, "check")) {
+  if (strcmp(cmd, "run") && strcmp(cmd, "check") && strcmp(cmd, "merge")) {
     fprintf(stderr, "coning: unknown command \"%s\"\n", cmd);
     usage(stderr);
     return 64;
@@ -729,11 +829,14 @@ int main(int argc, char **argv)
   cli_args a;
   memset(&a, 0, sizeof a);
   a.cmd = cmd;
+  a.progress = -1;
   a.sets = calloc((size_t)argc, sizeof *a.sets);
-  if (!a.sets) return 4;
+  a.merge = calloc((size_t)argc, sizeof *a.merge);
+  if (!a.sets || !a.merge) return 4;
   int urc = parse_args(argc, argv, &a);
   if (urc) {
     free(a.sets);
+    free(a.merge);
     return urc;
   }
   int rank = 0, size = 1, mpi = 0;
@@ -783,6 +886,7 @@ finish:
   coning_deck_free(d);
   coning_units_free(u);
   free(a.sets);
+  free(a.merge);
 #ifdef CONING_HAVE_MPI
   if (mpi) MPI_Finalize();
 #endif

@@ -67,6 +67,7 @@ typedef struct {
   FILE *journal;
   char journal_path[4096];
   int rank, size;
+  int shard, nshards; /* --shard I/N (nshards 0: none) */
 } sweep_ctx;
 
 /* Is name among want (NULL: keep everything)? */
@@ -214,16 +215,25 @@ static int is_journal_name(const char *name)
          strcmp(name + n - 6, ".jsonl") == 0;
 }
 
+/* The journal of rank r (of this shard, under --shard). */
+static void journal_name(const sweep_ctx *x, int r, char *name, size_t len)
+{
+  if (x->nshards)
+    snprintf(name, len, "sweep_journal.shard%dof%d.jsonl", x->shard,
+             x->nshards);
+  else if (x->size > 1)
+    snprintf(name, len, "sweep_journal.%d.jsonl", r);
+  else
+    snprintf(name, len, "%s", CONING_SWEEP_JOURNAL);
+}
+
 static int journal_open(sweep_ctx *x, unsigned long long hash, coning_err *err)
 {
   coning_outdir *o = x->job->out;
   int rc = coning_outdir_ensure(o, err);
   if (rc) return rc;
   char name[64];
-  if (x->size > 1)
-    snprintf(name, sizeof name, "sweep_journal.%d.jsonl", x->rank);
-  else
-    snprintf(name, sizeof name, "%s", CONING_SWEEP_JOURNAL);
+  journal_name(x, x->rank, name, sizeof name);
   coning_outdir_file(o, name, x->journal_path, sizeof x->journal_path);
   char hs[32];
   snprintf(hs, sizeof hs, "%016llx", hash);
@@ -272,10 +282,7 @@ static int journal_open(sweep_ctx *x, unsigned long long hash, coning_err *err)
     if (dir) closedir(dir);
     for (int r = 0; !rc && r < x->size; r++) {
       char nm[64];
-      if (x->size > 1)
-        snprintf(nm, sizeof nm, "sweep_journal.%d.jsonl", r);
-      else
-        snprintf(nm, sizeof nm, "%s", CONING_SWEEP_JOURNAL);
+      journal_name(x, r, nm, sizeof nm);
       rc = coning_outdir_direct(o, nm, x->job->resume, p, sizeof p, err);
     }
   }
@@ -297,6 +304,10 @@ static int journal_open(sweep_ctx *x, unsigned long long hash, coning_err *err)
     x->journal = fopen(x->journal_path, "wb");
     if (x->journal) {
       cJSON *h = coning_sweep_journal_header(hash, x->n);
+      if (h && x->nshards) { /* `coning merge` checks the shards' set */
+        cJSON_AddNumberToObject(h, "shard", x->shard);
+        cJSON_AddNumberToObject(h, "nshards", x->nshards);
+      }
       rc = h ? journal_line(x->journal, h, err)
              : coning_errf(err, CONING_ENOMEM, "sweep: out of memory");
       cJSON_Delete(h);
@@ -307,6 +318,121 @@ static int journal_open(sweep_ctx *x, unsigned long long hash, coning_err *err)
     return coning_errf(err, CONING_EIO, "%s: cannot open the journal: %s",
                        x->journal_path, strerror(errno));
   return CONING_OK;
+}
+
+/* ---- coning merge: the shards' journals ---------------------------------
+ * Every journal in every shard directory is read (read only), after its
+ * header has been checked against this deck's sweep: a shard of another
+ * deck, or of another split, is refused by name before anything is
+ * written. Then every case must have its record. */
+
+static char *slurp(const char *path, size_t *len)
+{
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  size_t cap = 1 << 16, n = 0;
+  char *b = malloc(cap);
+  while (b) {
+    n += fread(b + n, 1, cap - n, f);
+    if (n < cap) break;
+    char *nb = realloc(b, cap *= 2);
+    if (!nb) free(b);
+    b = nb;
+  }
+  fclose(f);
+  *len = n;
+  return b;
+}
+
+static int merge_read(sweep_ctx *x, const char *hash, coning_err *err)
+{
+  const coning_job *job = x->job;
+  int nshards = 0;
+  unsigned char *seen = NULL; /* shard indices found */
+  int rc = CONING_OK;
+  for (size_t d = 0; !rc && d < job->nmerge; d++) {
+    DIR *dir = opendir(job->merge[d]);
+    if (!dir) {
+      rc = coning_errf(err, CONING_EINPUT,
+                       "merge: %s: cannot read the shard directory: %s",
+                       job->merge[d], strerror(errno));
+      break;
+    }
+    struct dirent *de;
+    int found = 0;
+    while (!rc && (de = readdir(dir))) {
+      if (!is_journal_name(de->d_name)) continue;
+      char p[4096];
+      snprintf(p, sizeof p, "%s/%s", job->merge[d], de->d_name);
+      size_t len = 0;
+      char *text = slurp(p, &len);
+      if (!text) {
+        rc = coning_errf(err, CONING_EIO, "merge: %s: cannot read", p);
+        break;
+      }
+      const char *nl = memchr(text, '\n', len);
+      cJSON *h = nl ? cJSON_ParseWithLength(text, (size_t)(nl - text)) : NULL;
+      const cJSON *hh = cJSON_GetObjectItemCaseSensitive(h, "hash");
+      const cJSON *hs = cJSON_GetObjectItemCaseSensitive(h, "shard");
+      const cJSON *hn = cJSON_GetObjectItemCaseSensitive(h, "nshards");
+      if (!cJSON_IsString(hh))
+        rc = coning_errf(err, CONING_EINPUT,
+                         "merge: %s: not a sweep journal (no header line)", p);
+      else if (strcmp(hh->valuestring, hash))
+        rc = coning_errf(err, CONING_EINPUT,
+                         "merge: %s was written by the sweep of another deck "
+                         "(or other cases: hash %.40s, this deck's %s): "
+                         "shards of different decks cannot be merged",
+                         p, hh->valuestring, hash);
+      else if (!cJSON_IsNumber(hs) || !cJSON_IsNumber(hn) ||
+               hn->valuedouble < 1 || hs->valuedouble < 0 ||
+               hs->valuedouble >= hn->valuedouble)
+        rc = coning_errf(err, CONING_EINPUT,
+                         "merge: %s is not the journal of a --shard run", p);
+      else if (nshards && (int)hn->valuedouble != nshards)
+        rc = coning_errf(err, CONING_EINPUT,
+                         "merge: %s is a shard of a split into %d, the "
+                         "others of a split into %d: merge shards of one "
+                         "split",
+                         p, (int)hn->valuedouble, nshards);
+      if (!rc && !nshards) {
+        nshards = (int)hn->valuedouble;
+        if (!(seen = calloc((size_t)nshards, 1)))
+          rc = coning_errf(err, CONING_ENOMEM, "merge: out of memory");
+      }
+      if (!rc) seen[(int)hs->valuedouble] = 1;
+      cJSON_Delete(h);
+      size_t end = 0;
+      if (!rc)
+        rc = coning_sweep_journal_parse(text, len, p, hash, x->n, x->rec, &end,
+                                        err);
+      free(text);
+      found++;
+    }
+    closedir(dir);
+    if (!rc && !found)
+      rc = coning_errf(err, CONING_EINPUT,
+                       "merge: %s holds no sweep journal (the --out of a "
+                       "`coning run DECK --shard I/N`?)",
+                       job->merge[d]);
+  }
+  for (size_t k = 0; !rc && k < x->n; k++) {
+    if (x->rec[k]) continue;
+    const int sh = nshards ? (int)(k % (size_t)nshards) : 0;
+    if (seen && !seen[sh])
+      rc = coning_errf(err, CONING_EINPUT,
+                       "merge: case %zu has no record: shard %d of %d is not "
+                       "among the directories given (give the output "
+                       "directory of every shard 0..%d)",
+                       k, sh, nshards, nshards - 1);
+    else
+      rc = coning_errf(err, CONING_EINPUT,
+                       "merge: case %zu has no record: its shard %d of %d "
+                       "did not finish it (finish that shard with --resume)",
+                       k, sh, nshards);
+  }
+  free(seen);
+  return rc;
 }
 
 /* ---- MPI gather ------------------------------------------------------------
@@ -748,13 +874,41 @@ static int run(coning_job *job, coning_err *err)
     goto done;
   }
   unsigned long long hash = coning_sweep_plan_hash(x.plan, x.deck);
+  x.shard = job->shard, x.nshards = job->nshards;
+  if (x.nshards &&
+      (x.nshards < 1 || x.shard < 0 || x.shard >= x.nshards || x.size > 1)) {
+    rc = coning_errf(err, CONING_EINPUT,
+                     x.size > 1 ? "sweep: --shard and MPI ranks split the "
+                                  "cases twice: use one of them"
+                                : "sweep: --shard %d/%d: expected a shard "
+                                  "index from 0 to %d",
+                     x.shard, x.nshards, x.nshards - 1);
+    goto done;
+  }
+  if (job->nmerge && (x.nshards || job->resume || !job->out)) {
+    rc = coning_errf(err, CONING_EINPUT,
+                     "sweep: merge takes the shards' directories and an "
+                     "output directory, without --shard or --resume");
+    goto done;
+  }
+  if (job->nmerge) {
+    char hs[32];
+    snprintf(hs, sizeof hs, "%016llx", hash);
+    if ((rc = merge_read(&x, hs, err))) goto done;
+  }
   if (job->out && (rc = journal_open(&x, hash, err))) goto done;
+  /* merged: DIR's journal holds every case, as a single run's would (a
+   * later --resume of DIR finds the sweep complete) */
+  for (size_t k = 0; job->nmerge && k < x.n && !rc; k++)
+    rc = journal_line(x.journal, x.rec[k], err);
+  if (rc) goto done;
 
   size_t nresumed = 0;
   for (size_t k = 0; k < x.n; k++) {
     if (x.rec[k]) nresumed++;
     /* another rank's case, or already journaled */
-    x.skip[k] = x.rec[k] != NULL || (int)(k % (size_t)x.size) != x.rank;
+    x.skip[k] = x.rec[k] != NULL || (int)(k % (size_t)x.size) != x.rank ||
+                (x.nshards && (int)(k % (size_t)x.nshards) != x.shard);
   }
   int nt = coning_sweep_threads(
       job->nthreads > 0 ? job->nthreads : coning_sweep_plan_threads(x.plan));
@@ -795,6 +949,30 @@ static int run(coning_job *job, coning_err *err)
   }
   if (rc) goto done;
   if (x.rank != 0) goto done; /* rank 0 writes the results */
+  if (x.nshards) {
+    /* a slice: its journal is its result (`coning merge` assembles them) */
+    size_t mine = 0, nfail = 0;
+    for (size_t k = (size_t)x.shard; k < x.n; k += (size_t)x.nshards) {
+      mine++;
+      if (x.rec[k] &&
+          !cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(x.rec[k], "ok")))
+        nfail++;
+    }
+    coning_summary *s = job->summary;
+    coning_summary_result(s, "ncases", (double)x.n, "1", "cases in the sweep");
+    coning_summary_result(s, "shard", x.shard, "1",
+                          "this shard's index (--shard I/N: I)");
+    coning_summary_result(s, "nshards", x.nshards, "1",
+                          "shards the sweep is split into (N)");
+    coning_summary_result(s, "nshard_cases", (double)mine, "1",
+                          "cases of this shard (k mod N = I), journaled");
+    coning_summary_result(s, "nfailed", (double)nfail, "1",
+                          "cases of this shard that failed");
+    coning_summary_result(s, "nresumed", (double)nresumed, "1",
+                          "cases read back from the journal (--resume)");
+    coning_summary_result(s, "threads", (double)nt, "1", "worker threads");
+    goto done;
+  }
 
   size_t nok = 0, nfail = 0, nmiss = 0;
   for (size_t k = 0; k < x.n; k++) {
