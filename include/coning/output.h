@@ -96,6 +96,16 @@ void coning_outdir_set_units(coning_outdir *o, const struct coning_units *u);
 const char *coning_outdir_committed(coning_outdir *o, const char *name,
                                     char *buf, size_t len);
 
+/* A CSV written without coning_csv (the sweep's results.csv) described
+ * the same way: its n columns in file order. */
+typedef struct {
+  const char *label, *name, *unit, *meaning;
+  int text; /* a text column (unit ignored) */
+} coning_column;
+int coning_columns_write(coning_outdir *o, const char *csvname,
+                         const coning_column *cols, size_t n,
+                         unsigned long long nrows, coning_err *err);
+
 /* ---- files ------------------------------------------------------------- */
 
 /* Open DIR/name for writing through a temporary. */

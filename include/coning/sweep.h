@@ -67,6 +67,16 @@ const char *coning_sweep_plan_path(const coning_sweep_plan *p, size_t i);
 const char *coning_sweep_plan_unit(const coning_sweep_plan *p, size_t i);
 /* Is path i's column numeric (else the value texts are written)? */
 int coning_sweep_plan_numeric(const coning_sweep_plan *p, size_t i);
+/* The product axes (grid and list entries, and a cases: section, in deck
+ * order; case k's product point k / S is row-major over them, the first
+ * slowest) and the S Monte Carlo samples (1 without random:). An axis has
+ * npaths paths from *path0 on (more than one only for cases:). */
+size_t coning_sweep_plan_naxes(const coning_sweep_plan *p);
+size_t coning_sweep_plan_axis_size(const coning_sweep_plan *p, size_t a);
+size_t coning_sweep_plan_axis_npaths(const coning_sweep_plan *p, size_t a,
+                                     size_t *path0);
+int coning_sweep_plan_axis_is_cases(const coning_sweep_plan *p, size_t a);
+size_t coning_sweep_plan_samples(const coning_sweep_plan *p);
 /* Name of the per-case analysis ("simulate"). */
 const char *coning_sweep_plan_analysis(const coning_sweep_plan *p);
 /* Worker threads the deck asks for (0: all). */
@@ -108,6 +118,15 @@ int coning_sweep_run_deck(const coning_deck *d, const coning_units *u,
 /* File names in the output directory. */
 #define CONING_SWEEP_RESULTS "results.csv"
 #define CONING_SWEEP_JOURNAL "sweep_journal.jsonl"
+
+/* DIR/results.nc (sweep_nc.c): the results with the sweep's shape -- one
+ * dimension per axis for grids and lists without Monte Carlo, else one
+ * dimension case. rec[0..n-1] the case records; the ncols result columns
+ * with their units and whether each is text. */
+int coning_sweep_nc_write(coning_outdir *o, const coning_sweep_plan *p,
+                          size_t n, struct cJSON *const *rec, size_t ncols,
+                          const char *const names[], const char *const units[],
+                          const int text[], coning_err *err);
 
 /* ---- the journal (sweep_journal.c) --------------------------------------
  * Line 1: {"coning_sweep": version, "hash": 16 hex digits, "ncases": n};

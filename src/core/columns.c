@@ -62,9 +62,24 @@ static void si_unit(const char *unit, char *buf, size_t len)
 }
 
 int coning__columns_write(coning_outdir *o, const char *csvname, size_t ncols,
-                          size_t ntext, char *const label[], char *const name[],
-                          char *const unit[], char *const doc[],
-                          unsigned long long nrows, coning_err *err)
+                          size_t ntext, char *const label[],
+                          char *const name[], char *const unit[],
+                          char *const doc[], unsigned long long nrows,
+                          coning_err *err)
+{
+  const size_t n = ncols + ntext;
+  coning_column *c = calloc(n ? n : 1, sizeof *c);
+  if (!c) return coning_errf(err, CONING_ENOMEM, "out of memory");
+  for (size_t i = 0; i < n; i++)
+    c[i] = (coning_column){label[i], name[i], unit[i], doc[i], i >= ncols};
+  int rc = coning_columns_write(o, csvname, c, n, nrows, err);
+  free(c);
+  return rc;
+}
+
+int coning_columns_write(coning_outdir *o, const char *csvname,
+                         const coning_column *col, size_t n,
+                         unsigned long long nrows, coning_err *err)
 {
   cJSON *root = cJSON_CreateObject();
   if (!root) return coning_errf(err, CONING_ENOMEM, "out of memory");
@@ -78,23 +93,25 @@ int coning__columns_write(coning_outdir *o, const char *csvname, size_t ncols,
       "si_unit. Empty CSV cells are texts left out; nan, inf and -inf are "
       "NaN and infinities");
   cJSON *cols = cJSON_AddArrayToObject(root, "columns");
-  for (size_t i = 0; cols && i < ncols + ntext; i++) {
+  for (size_t i = 0; cols && i < n; i++) {
     cJSON *c = cJSON_CreateObject();
     if (!c) break;
-    const int text = i >= ncols;
-    cJSON_AddStringToObject(c, "label", label[i]);
-    cJSON_AddStringToObject(c, "name", name[i]);
+    const int text = col[i].text;
+    const char *u = col[i].unit ? col[i].unit : "";
+    if (!text && !*u) u = "1";
+    cJSON_AddStringToObject(c, "label", col[i].label);
+    cJSON_AddStringToObject(c, "name", col[i].name);
     cJSON_AddStringToObject(c, "type", text ? "text" : "number");
-    cJSON_AddStringToObject(c, "unit", unit[i]);
-    cJSON_AddStringToObject(c, "meaning", doc[i]);
+    cJSON_AddStringToObject(c, "unit", text ? "" : u);
+    cJSON_AddStringToObject(c, "meaning",
+                            col[i].meaning ? col[i].meaning : "");
     if (!text) {
       char si[256];
       double f = NAN;
-      si_unit(unit[i], si, sizeof si);
+      si_unit(u, si, sizeof si);
       coning_err e;
       coning_err_clear(&e);
-      if (o->units &&
-          coning_units_convert(o->units, 1.0, unit[i], si, &f, &e) == 0) {
+      if (o->units && coning_units_convert(o->units, 1.0, u, si, &f, &e) == 0) {
         cJSON_AddStringToObject(c, "si_unit", si);
         cJSON_AddNumberToObject(c, "to_si", f);
       }

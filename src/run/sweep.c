@@ -702,6 +702,62 @@ static int write_results(sweep_ctx *x, column *cols, size_t ncols,
   return coning_outfile_commit(of, err);
 }
 
+/* results.csv.columns.json and, with --netcdf, results.nc (issue 14). */
+static int describe_results(sweep_ctx *x, column *cols, size_t ncols,
+                            coning_err *err)
+{
+  coning_outdir *o = x->job->out;
+  const size_t np = coning_sweep_plan_npaths(x->plan), n = np + ncols + 3;
+  coning_column *c = calloc(n, sizeof *c);
+  char(*lab)[512] = calloc(n, sizeof *lab),
+  (*doc)[512] = calloc(n, sizeof *doc);
+  const char **nm = calloc(ncols + 1, sizeof *nm),
+             **un = calloc(ncols + 1, sizeof *un);
+  int *tx = calloc(ncols + 1, sizeof *tx);
+  int rc = CONING_OK;
+  if (!c || !lab || !doc || !nm || !un || !tx) {
+    rc = coning_errf(err, CONING_ENOMEM, "sweep: out of memory");
+    goto out;
+  }
+  size_t m = 0;
+  c[m++] = (coning_column){"case", "case", "1",
+                           "case number k (docs/sweep.md: product point k / "
+                           "samples, sample k % samples)",
+                           0};
+  for (size_t i = 0; i < np; i++, m++) {
+    const char *p = coning_sweep_plan_path(x->plan, i);
+    const char *u = coning_sweep_plan_unit(x->plan, i);
+    const int num = coning_sweep_plan_numeric(x->plan, i);
+    coning_csv_label(p, u, lab[m], sizeof lab[m]);
+    snprintf(doc[m], sizeof doc[m], "swept deck value %s%s", p,
+             num ? "" : " (the text set into the case deck)");
+    c[m] = (coning_column){lab[m], p, u, doc[m], !num};
+  }
+  c[m++] = (coning_column){"status", "status", "",
+                           "ok, or failed (the error is in column error)", 1};
+  const char *an = coning_sweep_plan_analysis(x->plan);
+  for (size_t j = 0; j < ncols; j++, m++) {
+    coning_csv_label(cols[j].name, cols[j].unit, lab[m], sizeof lab[m]);
+    snprintf(doc[m], sizeof doc[m],
+             "result %s of the case's %s analysis (results.%s of its "
+             "summary.json; `coning analyses`)",
+             cols[j].name, an, cols[j].name);
+    c[m] = (coning_column){lab[m], cols[j].name, cols[j].unit, doc[m],
+                           cols[j].text};
+    nm[j] = cols[j].name, un[j] = cols[j].unit, tx[j] = cols[j].text;
+  }
+  c[m++] = (coning_column){"error", "error", "",
+                           "a failed case's error: code: message", 1};
+  if (coning_outdir_formats(o) & CONING_OUT_COLUMNS)
+    rc = coning_columns_write(o, CONING_SWEEP_RESULTS, c, m, x->n, err);
+  if (!rc && (coning_outdir_formats(o) & CONING_OUT_NETCDF))
+    rc =
+        coning_sweep_nc_write(o, x->plan, x->n, x->rec, ncols, nm, un, tx, err);
+out:
+  free(c), free(lab), free(doc), free(nm), free(un), free(tx);
+  return rc;
+}
+
 /* One numeric axis and no Monte Carlo: plot the first results against it. */
 static int plot_results(sweep_ctx *x, column *cols, size_t ncols,
                         coning_err *err)
@@ -1038,6 +1094,7 @@ static int run(coning_job *job, coning_err *err)
   }
   if (!rc && job->out) {
     rc = write_results(&x, cols, ncols, err);
+    if (!rc) rc = describe_results(&x, cols, ncols, err);
     if (!rc) rc = plot_results(&x, cols, ncols, err);
   }
 done:

@@ -782,6 +782,29 @@ size_t coning_sweep_plan_ncases(const coning_sweep_plan *p)
 {
   return p->ncases;
 }
+size_t coning_sweep_plan_naxes(const coning_sweep_plan *p)
+{
+  return p->nax;
+}
+size_t coning_sweep_plan_axis_size(const coning_sweep_plan *p, size_t a)
+{
+  return p->ax[a].n;
+}
+size_t coning_sweep_plan_axis_npaths(const coning_sweep_plan *p, size_t a,
+                                     size_t *path0)
+{
+  if (path0) *path0 = p->ax[a].path0;
+  return p->ax[a].npaths;
+}
+int coning_sweep_plan_axis_is_cases(const coning_sweep_plan *p, size_t a)
+{
+  return p->ax[a].kind == AX_CASES;
+}
+size_t coning_sweep_plan_samples(const coning_sweep_plan *p)
+{
+  return p->samples ? p->samples : 1;
+}
+
 size_t coning_sweep_plan_npaths(const coning_sweep_plan *p)
 {
   return p->npaths;
