@@ -4,7 +4,7 @@ set -eu
 PKGS="build-essential cmake pkg-config libgsl-dev liblapacke-dev libopenblas-dev \
 libyaml-dev libudunits2-dev libcjson-dev libplplot-dev plplot-driver-cairo \
 libopenmpi-dev openmpi-bin python3-scipy python3-numpy clang libclang-rt-14-dev \
-valgrind libnetcdf-dev netcdf-bin chromium python3-xarray python3-netcdf4"
+valgrind libnetcdf-dev netcdf-bin chromium python3-xarray python3-netcdf4 python3-websocket"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -16,6 +16,7 @@
 #include "coning/output.h"
 #include "coning/plot.h"
 #include "coning/rate.h"
+#include "coning/report.h"
 #include "coning/run.h"
 #include "coning/sweep.h"
 #include "coning/sweep_map.h"

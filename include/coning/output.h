@@ -106,6 +106,10 @@ int coning_columns_write(coning_outdir *o, const char *csvname,
                          const coning_column *cols, size_t n,
                          unsigned long long nrows, coning_err *err);
 
+/* Name of the i-th file this run has committed so far (in order), or NULL
+ * past the last; a plain directory has none. */
+const char *coning_outdir_staged(coning_outdir *o, size_t i);
+
 /* ---- files ------------------------------------------------------------- */
 
 /* Open DIR/name for writing through a temporary. */

@@ -285,6 +285,7 @@ typedef struct {
   int progress;       /* PROGRESS_*, or -1: not given */
   int shard, nshards; /* --shard I/N; nshards 0: not given */
   const char **merge; /* coning merge: the shards' directories */
+  char *cmdline;      /* for report.html's provenance */
   size_t nmerge;
   unsigned long long max_output;
   int max_output_given;
@@ -764,7 +765,9 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
   if (rc) cJSON_AddStringToObject(js, "error", err->msg);
   coning_err werr;
   coning_err_clear(&werr);
-  int wrc = coning_summary_write(sum, out, "summary.json", &werr);
+  int wrc =
+      coning_report_write(out, c, js, a->cmdline, coning_clock() - t0, &werr);
+  if (!wrc) wrc = coning_summary_write(sum, out, "summary.json", &werr);
   if (!wrc)
     wrc = coning_outdir_finish(out, rc ? coning_err_name(rc) : "ok", &werr);
   else
@@ -833,10 +836,23 @@ int main(int argc, char **argv)
   a.sets = calloc((size_t)argc, sizeof *a.sets);
   a.merge = calloc((size_t)argc, sizeof *a.merge);
   if (!a.sets || !a.merge) return 4;
+  size_t cl = 1;
+  for (int i = 0; i < argc; i++)
+    cl += strlen(argv[i]) + 3;
+  if (!(a.cmdline = calloc(cl, 1))) return 4;
+  for (int i = 0; i < argc; i++) {
+    /* quoted where a shell would split or expand it */
+    const int q = !argv[i][0] || strpbrk(argv[i], " \t\"'$*?[]{}()<>|&;");
+    strcat(a.cmdline, i ? " " : "");
+    strcat(a.cmdline, q ? "'" : "");
+    strcat(a.cmdline, argv[i]);
+    strcat(a.cmdline, q ? "'" : "");
+  }
   int urc = parse_args(argc, argv, &a);
   if (urc) {
     free(a.sets);
     free(a.merge);
+    free(a.cmdline);
     return urc;
   }
   int rank = 0, size = 1, mpi = 0;
@@ -887,6 +903,7 @@ finish:
   coning_units_free(u);
   free(a.sets);
   free(a.merge);
+  free(a.cmdline);
 #ifdef CONING_HAVE_MPI
   if (mpi) MPI_Finalize();
 #endif

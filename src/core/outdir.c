@@ -109,6 +109,14 @@ void coning_outdir_set_units(coning_outdir *o, const struct coning_units *u)
   o->units = u;
 }
 
+const char *coning_outdir_staged(coning_outdir *o, size_t i)
+{
+  pthread_mutex_lock(&o->mu);
+  const char *n = i < o->staged.n ? o->staged.v[i] : NULL;
+  pthread_mutex_unlock(&o->mu);
+  return n;
+}
+
 const char *coning_outdir_committed(coning_outdir *o, const char *name,
                                     char *buf, size_t len)
 {
