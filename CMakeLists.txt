@@ -104,6 +104,10 @@ foreach(src ${CONING_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
 endforeach()
+# tests/tools: helpers the shell tests call (nc_csv reads netCDF back
+# through the C API)
+add_executable(nc_csv tests/tools/nc_csv.c)
+target_link_libraries(nc_csv PRIVATE PkgConfig::NETCDF m)
 # Shell-level tests (CLI end to end): tests/cli/*.sh
 file(GLOB CONING_SH_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
 foreach(src ${CONING_SH_TESTS})

@@ -39,9 +39,13 @@ int coning_deck_clone(coning_deck **out, const coning_deck *d, coning_err *err);
 void coning_deck_free(coning_deck *d);
 
 /* "a.b.c=value" (value may be a unit string, or a list "[v1, v2, ...]"
- * whose items may carry units). Creates missing maps. */
+ * whose items may carry units). Creates missing maps. A key that holds
+ * dots (a sweep axis named by a parameter path) is written in double
+ * quotes: sweep.grid."parameters.c".n=9 (quote the whole argument for the
+ * shell: --set 'sweep.grid."parameters.c".n=9'); the path ends at the
+ * first '=' outside quotes. */
 int coning_deck_set(coning_deck *d, const char *assignment, coning_err *err);
-/* Set path to a scalar text (no parsing of '='). */
+/* Set path to a scalar text (no parsing of '='; keys quoted as above). */
 int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
                          coning_err *err);
 

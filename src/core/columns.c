@@ -47,6 +47,7 @@ static void si_unit(const char *unit, char *buf, size_t len)
       if (o + e >= len) break;
       memcpy(buf + o, u, e);
       o += e, u += e;
+      buf[o] = '\0';
       continue;
     }
     const char *rep = NULL;

@@ -577,27 +577,88 @@ static coning_node *set_value(const char *path, const char *value,
   return n;
 }
 
+/* Split a --set path into its keys: parts separated by single dots; a
+ * part in double quotes is one key whatever it holds, so that a sweep's
+ * axis named by a parameter path is reachable:
+ *   sweep.grid."parameters.c".n      -> sweep / grid / parameters.c / n
+ * Returns the number of parts (into part[], pointing into buf), or -1 with
+ * *why set. */
+enum { SET_MAXPARTS = 64 };
+
+static int split_path(const char *path, char *buf, char *part[],
+                      const char **why)
+{
+  int np = 0;
+  const char *p = path;
+  char *o = buf;
+  for (;;) {
+    if (np == SET_MAXPARTS) {
+      *why = "more than 64 keys";
+      return -1;
+    }
+    part[np++] = o;
+    if (*p == '"') {
+      const char *q = strchr(p + 1, '"');
+      if (!q) {
+        *why = "a quoted key without its closing quote";
+        return -1;
+      }
+      if (q == p + 1) {
+        *why = "an empty quoted key";
+        return -1;
+      }
+      memcpy(o, p + 1, (size_t)(q - p - 1));
+      o += q - p - 1;
+      p = q + 1;
+      if (*p && *p != '.') {
+        *why = "a quoted key followed by more than a dot";
+        return -1;
+      }
+    } else {
+      const size_t n = strcspn(p, ".\"");
+      if (p[n] == '"') {
+        *why = "a quote inside a key (quote the whole key: \"a.b\")";
+        return -1;
+      }
+      if (n == 0) {
+        *why = "an empty part";
+        return -1;
+      }
+      memcpy(o, p, n);
+      o += n;
+      p += n;
+    }
+    *o++ = '\0';
+    if (!*p) return np;
+    p++; /* the dot */
+    if (!*p) {
+      *why = "an empty part";
+      return -1;
+    }
+  }
+}
+
 int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
                          coning_err *err)
 {
   char buf[512], ex[96];
+  char *parts[SET_MAXPARTS];
   const size_t lp = strlen(path);
+  const char *why = "more than 511 characters";
   /* every part named: ".=5", "..=5", "run.=5" used to do nothing at all
    * (strtok_r skips empty parts) */
-  if (lp >= sizeof buf || !path[0] || path[0] == '.' || path[lp - 1] == '.' ||
-      strstr(path, ".."))
+  const int np = lp < sizeof buf ? split_path(path, buf, parts, &why) : -1;
+  if (np < 0)
     return coning_errf(err, CONING_EINPUT,
                        "--set \"%s\": expected a path of keys separated by "
-                       "single dots (section.key, e.g. run.t_end), with no "
-                       "empty part%s",
-                       coning_err_excerpt(path, ex, sizeof ex),
-                       lp >= sizeof buf ? " (and at most 511 characters)" : "");
-  strcpy(buf, path);
+                       "single dots (section.key, e.g. run.t_end; a key "
+                       "holding dots in double quotes, e.g. "
+                       "sweep.grid.\"parameters.c\".n): %s",
+                       coning_err_excerpt(path, ex, sizeof ex), why);
   coning_node *n = d->root;
-  char *save = NULL;
-  char *part = strtok_r(buf, ".", &save);
-  while (part) {
-    char *next = strtok_r(NULL, ".", &save);
+  for (int j = 0; j < np; j++) {
+    char *part = parts[j];
+    const int last = j == np - 1;
     if (n->kind != CONING_NODE_MAP)
       return coning_errf(err, CONING_EINPUT,
                          "--set %s: \"%s\" is inside a value that is not a "
@@ -610,7 +671,7 @@ int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
         child = n->vals[i];
         break;
       }
-    if (!next) { /* the leaf: replace or add a value */
+    if (last) { /* the leaf: replace or add a value */
       coning_node *v = set_value(path, value, err);
       if (!v) return err ? err->code : CONING_EINPUT;
       if (child) {
@@ -636,19 +697,25 @@ int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
       }
     }
     n = child;
-    part = next;
   }
   return CONING_OK;
 }
 
 int coning_deck_set(coning_deck *d, const char *assignment, coning_err *err)
 {
-  const char *eq = strchr(assignment, '=');
+  /* the first '=' outside a quoted key ends the path */
+  const char *eq = assignment;
+  for (int q = 0; *eq && (q || *eq != '='); eq++)
+    if (*eq == '"') q = !q;
   char ex[96];
-  if (!eq || eq == assignment)
+  if (!*eq || eq == assignment)
     return coning_errf(err, CONING_EINPUT,
-                       "--set \"%s\": expected path.to.key=value",
-                       coning_err_excerpt(assignment, ex, sizeof ex));
+                       "--set \"%s\": expected path.to.key=value%s",
+                       coning_err_excerpt(assignment, ex, sizeof ex),
+                       strchr(assignment, '"')
+                           ? " (a quoted key needs its closing quote before "
+                             "the =: sweep.grid.\"parameters.c\".n=9)"
+                           : "");
   char path[512];
   size_t n = (size_t)(eq - assignment);
   if (n >= sizeof path)

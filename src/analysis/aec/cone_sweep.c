@@ -844,26 +844,38 @@ static int damper_sizing(cs_run *cx, coning_err *err)
 static int write_scan(cs_run *cx, coning_err *err)
 {
   int rc = CONING_OK;
+  /* rates per minute, as the paper and summary.json give them (the rate
+   * was here twice, in 1/s and in 1/min, and rigid_rate in 1/s where the
+   * summary has 1/min: one unit per quantity across the run, issue 14) */
   static const char *const names[] = {
-      "theta0",        "cone_mid", "cone_mid_rotor", "rate",      "rate",
+      "theta0",        "cone_mid", "cone_mid_rotor", "rate",
       "time_constant", "growth",   "theory_delta_s", "rigid_rate"};
-  static const char *const units[] = {"deg", "deg", "deg", "1/s", "1/min",
-                                      "min", "",    "1/s", "1/s"};
+  static const char *const units[] = {"deg", "deg", "deg", "1/min",
+                                      "min", "",    "1/s", "1/min"};
+  static const char *const docs[] = {
+      "initial half-cone angle of the run",
+      "cycle-mean cone angle of the platform over the fitting window",
+      "cycle-mean cone angle of the rotor over the fitting window",
+      "coning rate: slope of ln(cone) over the window (+ growth)",
+      "time constant 1/|rate|",
+      "1 if the cone grows at this angle, else 0",
+      "the interface theory's rate delta_s at this angle",
+      "rigid-interface rate delta_r (linear theory)"};
   coning_csv *csv;
-  if ((rc = coning_csv_open(cx->job->out, "cone_sweep.csv", 9, names, units,
-                            &csv, err)))
-    return rc;
+  if ((rc = coning_csv_open(cx->job->out, "cone_sweep.csv", 8, names, units,
+                            &csv, err)) ||
+      (rc = coning_csv_describe(csv, docs, err)))
+    return coning_csv_end(csv, rc, err);
   for (size_t i = 0; i < cx->n && !rc; i++) {
     const double r = cx->pt[i].rate;
-    double row[9] = {cx->th[i] / DEG,
+    double row[8] = {cx->th[i] / DEG,
                      cx->pt[i].cone_mid / DEG,
                      cx->pt[i].cone_mid_rotor / DEG,
-                     r,
                      r * to_min,
                      1.0 / fabs(r) / to_min,
                      r > 0,
                      cx->ds[i],
-                     cx->p->delta_r};
+                     cx->p->delta_r * to_min};
     rc = coning_csv_row(csv, row, err);
   }
   rc = coning_csv_end(csv, rc, err);
@@ -882,11 +894,20 @@ static int write_envelope(cs_run *cx, env_curve *ec, coning_err *err)
   coning_csv *csv;
   int rc = CONING_OK;
   size_t ne = 0;
-  static const char *const en[] = {"run", "t", "cone", "rate"};
-  static const char *const eu[] = {"", "s", "deg", "1/s"};
-  if ((rc =
-           coning_csv_open(cx->job->out, "envelope.csv", 4, en, eu, &csv, err)))
-    return rc;
+  /* the long run as a word, not 0/1/2; rates per minute as in summary */
+  static const char *const en[] = {"t", "cone", "rate"}, *const et[] = {"run"};
+  static const char *const eu[] = {"s", "deg", "1/min"};
+  static const char *const runs[3] = {"below_theta_T", "between",
+                                      "above_theta_E"};
+  static const char *const ed[] = {
+      "middle of the fitting window", "cycle-mean cone angle of the window",
+      "local coning rate: slope of ln(cone) over the window (+ growth)",
+      "the long run: started below theta_T (decays), between theta_T and "
+      "theta_E (grows to theta_E), above theta_E (decays to it)"};
+  if ((rc = coning_csv_open_texts(cx->job->out, "envelope.csv", 3, en, eu, 1,
+                                  et, &csv, err)) ||
+      (rc = coning_csv_describe(csv, ed, err)))
+    return coning_csv_end(csv, rc, err);
   size_t cap = 0;
   for (int k = 0; k < 3; k++)
     cap += coning_rate_ncycles(cx->env.r[k]);
@@ -900,8 +921,8 @@ static int write_envelope(cs_run *cx, env_curve *ec, coning_err *err)
       if (coning_rate_fit(cx->env.r[k], j, j + win, &r1, &c1)) continue;
       coning_rate_cycle(cx->env.r[k], j, &t0, NULL, NULL);
       coning_rate_cycle(cx->env.r[k], j + win - 1, &t1, NULL, NULL);
-      double row[4] = {(double)k, 0.5 * (t0 + t1), c1 / DEG, r1};
-      rc = coning_csv_row(csv, row, err);
+      double row[3] = {0.5 * (t0 + t1), c1 / DEG, r1 * to_min};
+      rc = coning_csv_row_texts(csv, row, &runs[k], err);
       ec->x[ne] = c1 / DEG, ec->y[ne] = r1 * to_min, ne++;
     }
     ec->ne_run[k + 1] = ne;
@@ -916,8 +937,14 @@ static int write_robustness(cs_run *cx, coning_err *err)
   int rc;
   static const char *const rn[] = {"variant", "theta_T", "theta_E", "rate_max"};
   static const char *const ru[] = {"", "deg", "deg", "1/min"};
+  static const char *const rd[] = {
+      "variant number (its name in column name)",
+      "threshold cone angle theta_T of the variant",
+      "equilibrium cone angle theta_E of the variant",
+      "largest coning rate of the variant", "the variant"};
   if (!(rc = coning_csv_open_text(cx->job->out, "robustness.csv", 4, rn, ru,
                                   "name", &csv, err))) {
+    rc = coning_csv_describe(csv, rd, err);
     for (size_t i = 0; i < cx->nvar && !rc; i++) {
       double row[4] = {(double)i, cx->var[i].r.theta_T / DEG,
                        cx->var[i].r.theta_E / DEG,

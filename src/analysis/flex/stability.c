@@ -347,25 +347,42 @@ static const coning_flex_mode *app_mode(const coning_flex_mode *m, size_t n,
   return b;
 }
 
+/* modes.csv: the kind of a mode and its dominant coordinate as words (they
+ * were integer codes, kind 0..4 and coord an index into x: issue 14) */
 static int write_modes(coning_outdir *o, const coning_flex_params *p,
                        const coning_flex_mode *m, size_t n, coning_err *err)
 {
-  static const char *const names[] = {"re",  "im",   "freq",  "zeta",
-                                      "tau", "kind", "coord", "share"};
-  static const char *const units[] = {"1/s", "rad/s", "Hz", "",
-                                      "s",   "",      "",   ""};
+  static const char *const names[] = {"re",   "im",  "freq",
+                                      "zeta", "tau", "share"};
+  static const char *const units[] = {"1/s", "rad/s", "Hz", "", "s", ""};
+  static const char *const tnames[] = {"kind", "coordinate", "label"};
+  static const char *const kinds[] = {"zero", "nutation", "damper", "control",
+                                      "appendage"};
+  static const char *const docs[] = {
+      "real part of the eigenvalue (> 0: unstable)",
+      "imaginary part of the eigenvalue (>= 0: one of each pair)",
+      "frequency |im| / 2 pi",
+      "damping ratio -re/|lambda|",
+      "time constant -1/re (inf for re >= 0)",
+      "the dominant coordinate's share of the mode's kinetic energy",
+      "zero (cyclic / momentum direction), nutation, damper, control "
+      "(theta3 / rotor / controller) or appendage",
+      "the dominant coordinate (theta1, xi, eta1, ...)",
+      "the mode's label and dominant coordinate"};
   coning_csv *csv;
-  int rc =
-      coning_csv_open_text(o, "modes.csv", 8, names, units, "label", &csv, err);
+  int rc = coning_csv_open_texts(o, "modes.csv", 6, names, units, 3, tnames,
+                                 &csv, err);
   if (rc) return rc;
+  rc = coning_csv_describe(csv, docs, err);
   for (size_t i = 0; i < n && !rc; i++) {
-    const double row[8] = {m[i].re,    m[i].im,   m[i].freq / (2 * M_PI),
-                           m[i].zeta,  m[i].tau,  m[i].kind,
-                           m[i].coord, m[i].share};
+    const double row[6] = {m[i].re,   m[i].im,  m[i].freq / (2 * M_PI),
+                           m[i].zeta, m[i].tau, m[i].share};
     char lab[96], cn[16];
-    snprintf(lab, sizeof lab, "%s [%s]", m[i].label,
-             coning_flex_coord_name(p, (size_t)m[i].coord, cn, sizeof cn));
-    rc = coning_csv_row_text(csv, row, lab, err);
+    coning_flex_coord_name(p, (size_t)m[i].coord, cn, sizeof cn);
+    snprintf(lab, sizeof lab, "%s [%s]", m[i].label, cn);
+    const int k = m[i].kind;
+    const char *const t[3] = {k >= 0 && k <= 4 ? kinds[k] : "?", cn, lab};
+    rc = coning_csv_row_texts(csv, row, t, err);
   }
   return coning_csv_end(csv, rc, err);
 }
