@@ -93,7 +93,7 @@ foreach(src ${CONING_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE coning PkgConfig::LAPACKE
-                        PkgConfig::PLPLOT)
+                        PkgConfig::PLPLOT PkgConfig::NETCDF)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
                              ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE

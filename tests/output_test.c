@@ -8,6 +8,8 @@
 #include "coning/model.h"
 #include "coning/output.h"
 #include "coning/plot.h"
+#include "coning/units.h"
+#include <netcdf.h>
 
 static int count_tmp(const char *dir)
 {
@@ -71,9 +73,11 @@ static void test_atomic(void)
   CHECK(cJSON_GetObjectItem(cJSON_GetObjectItem(r, "tau"), "value")
                 ->valuedouble == 750.4,
         "tau");
-  CHECK(cJSON_IsNull(
-            cJSON_GetObjectItem(cJSON_GetObjectItem(r, "none"), "value")),
-        "NaN not null");
+  /* NaN is the string "NaN" now, null meaning "not given" (issue 14) */
+  const cJSON *nv =
+      cJSON_GetObjectItem(cJSON_GetObjectItem(r, "none"), "value");
+  CHECK(cJSON_IsString(nv) && !strcmp(nv->valuestring, "NaN"),
+        "NaN not \"NaN\"");
   cJSON_Delete(j);
   coning_outdir_free(o);
   char lab[64];
@@ -204,9 +208,164 @@ static void test_fit_legends(void)
   CHECK(q->ymin == 0 && q->ymax == 0, "single series changed limits");
 }
 
+static char *slurp(const char *path)
+{
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  static char buf[1 << 16];
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  fclose(f);
+  buf[n] = 0;
+  return buf;
+}
+
+/* JSON numbers: finite as numbers; NaN, +inf, -inf as the strings Python's
+ * float() reads back; null untouched (issue 14, docs/outputs.md). */
+static void test_json_nonfinite(void)
+{
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddItemToObject(o, "a", coning_json_number(NAN));
+  cJSON_AddItemToObject(o, "b", coning_json_number(INFINITY));
+  cJSON_AddItemToObject(o, "c", coning_json_number(-INFINITY));
+  cJSON_AddItemToObject(o, "d", coning_json_number(0.5));
+  cJSON_AddNullToObject(o, "e");
+  cJSON *arr = cJSON_AddArrayToObject(o, "f");
+  cJSON_AddItemToArray(arr, coning_json_number(NAN));
+  char *t = coning_json_print(o, 0);
+  CHECK(t && !strcmp(t, "{\"a\":\"NaN\",\"b\":\"Infinity\",\"c\":"
+                        "\"-Infinity\",\"d\":0.5,\"e\":null,\"f\":[\"NaN\"]}"),
+        "encoded %s", t ? t : "(null)");
+  /* the tree itself is not changed: a second print is the same */
+  char *t2 = coning_json_print(o, 0);
+  CHECK(t && t2 && !strcmp(t, t2), "print changed the tree");
+  cJSON_free(t);
+  cJSON_free(t2);
+  cJSON_Delete(o);
+}
+
+/* columns.json: labels as in the header, units, meanings, and SI factors
+ * that udunits2 computes (checked against the definitions: 1 deg = pi/180
+ * rad, 1 min = 60 s, 1 ft lbf = 0.3048 m * 4.4482216152605 N); text
+ * columns; the netCDF mirror read back through the C API equals what was
+ * written, bit for bit (it stores the doubles, not the CSV text). */
+static void test_columns_netcdf(void)
+{
+  const char *dir = CONING_BINARY_DIR "/output_test.d/cols";
+  coning_err err;
+  coning_units *u = coning_units_alloc(&err);
+  CHECK(u != NULL, "units");
+  coning_outdir *o = coning_outdir_alloc(dir, &err);
+  coning_outdir_set_units(o, u);
+  coning_outdir_set_formats(o, CONING_OUT_COLUMNS | CONING_OUT_NETCDF);
+  static const char *const names[] = {"t", "cone", "tau", "E"};
+  static const char *const units[] = {"s", "deg", "min", "ft lbf"};
+  static const char *const tn[] = {"kind", "label"};
+  static const char *const docs[] = {"time",   "cone angle", NULL,
+                                     "energy", "what kind",  "a label"};
+  coning_csv *c;
+  CHECK_OK(coning_csv_open_texts(o, "d.csv", 4, names, units, 2, tn, &c, &err),
+           &err);
+  CHECK_OK(coning_csv_describe(c, docs, &err), &err);
+  /* 5000 rows: more than one 4096-row chunk of the netCDF writer */
+  enum { N = 5000 };
+  for (int i = 0; i < N; i++) {
+    const double v[4] = {0.1 * i, i == 7 ? NAN : 1.0 / (i + 1), -INFINITY,
+                         i * 1e-300};
+    const char *t[2] = {i % 2 ? "odd" : "even", i == 3 ? "a \"quoted\"" : ""};
+    CHECK_OK(coning_csv_row_texts(c, v, t, &err), &err);
+  }
+  CHECK_OK(coning_csv_commit(c, &err), &err);
+  char path[512];
+  coning_outdir_file(o, "d.csv", path, sizeof path);
+  FILE *f = fopen(path, "r");
+  char line[256] = "";
+  CHECK(f && fgets(line, sizeof line, f), "read");
+  CHECK(!strcmp(line, "t_s,cone_deg,tau_min,E_ft_lbf,kind,label\n"), "%s",
+        line);
+  CHECK(f && fgets(line, sizeof line, f) &&
+            !strcmp(line, "0,1,-inf,0,\"even\",\"\"\n"),
+        "row %s", line);
+  if (f) fclose(f);
+  coning_outdir_file(o, "d.csv.columns.json", path, sizeof path);
+  cJSON *j = cJSON_Parse(slurp(path));
+  CHECK(j != NULL, "columns.json parses");
+  const cJSON *cols = cJSON_GetObjectItem(j, "columns");
+  CHECK(cJSON_GetArraySize(cols) == 6, "6 columns");
+  CHECK(cJSON_GetObjectItem(j, "rows")->valuedouble == N, "rows");
+  static const char *const lab[] = {"t_s",      "cone_deg", "tau_min",
+                                    "E_ft_lbf", "kind",     "label"};
+  static const char *const si[] = {"s", "rad", "s", "m N"};
+  const double fac[] = {1, M_PI / 180, 60, 0.3048 * 4.4482216152605};
+  for (int k = 0; k < 6; k++) {
+    const cJSON *col = cJSON_GetArrayItem(cols, k);
+    CHECK(!strcmp(cJSON_GetObjectItem(col, "label")->valuestring, lab[k]),
+          "label %d", k);
+    CHECK(!strcmp(cJSON_GetObjectItem(col, "meaning")->valuestring,
+                  docs[k] ? docs[k] : ""),
+          "meaning %d", k);
+    const cJSON *ts = cJSON_GetObjectItem(col, "to_si");
+    if (k < 4) {
+      CHECK(!strcmp(cJSON_GetObjectItem(col, "si_unit")->valuestring, si[k]),
+            "si_unit %d", k);
+      /* cJSON prints 15 digits when they read back within DBL_EPSILON */
+      CHECK(ts && fabs(ts->valuedouble - fac[k]) <= 1e-14 * fac[k],
+            "to_si %d: %.17g, expected %.17g", k, ts ? ts->valuedouble : NAN,
+            fac[k]);
+    } else {
+      CHECK(!ts &&
+                !strcmp(cJSON_GetObjectItem(col, "type")->valuestring, "text"),
+            "text column %d", k);
+    }
+  }
+  cJSON_Delete(j);
+  /* netCDF: read back through the C API */
+  coning_outdir_file(o, "d.nc", path, sizeof path);
+  int id, dim, var;
+  size_t len = 0;
+  CHECK(nc_open(path, NC_NOWRITE, &id) == NC_NOERR, "nc_open %s", path);
+  CHECK(nc_inq_dimid(id, "t", &dim) == NC_NOERR, "dimension t");
+  nc_inq_dimlen(id, dim, &len);
+  CHECK(len == N, "t has %zu rows", len);
+  static double v[N];
+  const char *vn[4] = {"t", "cone", "tau", "E"};
+  for (int k = 0; k < 4; k++) {
+    CHECK(nc_inq_varid(id, vn[k], &var) == NC_NOERR, "var %s", vn[k]);
+    CHECK(nc_get_var_double(id, var, v) == NC_NOERR, "get %s", vn[k]);
+    char ub[64] = "";
+    size_t ul = 0;
+    nc_inq_attlen(id, var, "units", &ul);
+    if (ul < sizeof ub) nc_get_att_text(id, var, "units", ub);
+    CHECK(!strcmp(ub, units[k]), "units of %s: %s", vn[k], ub);
+    int bad = 0;
+    for (int i = 0; i < N; i++) {
+      const double w[4] = {0.1 * i, i == 7 ? NAN : 1.0 / (i + 1), -INFINITY,
+                           i * 1e-300};
+      if (!(v[i] == w[k] || (isnan(v[i]) && isnan(w[k])))) bad++;
+    }
+    CHECK(bad == 0, "%s: %d values differ", vn[k], bad);
+  }
+  char *s[N];
+  CHECK(nc_inq_varid(id, "label", &var) == NC_NOERR &&
+            nc_get_var_string(id, var, s) == NC_NOERR,
+        "label strings");
+  CHECK(!strcmp(s[3], "a \"quoted\"") && !strcmp(s[4], ""), "label texts");
+  nc_free_string(N, s);
+  char ln[64] = "";
+  size_t ll = 0;
+  nc_inq_varid(id, "cone", &var);
+  nc_inq_attlen(id, var, "long_name", &ll);
+  if (ll < sizeof ln) nc_get_att_text(id, var, "long_name", ln);
+  CHECK(!strcmp(ln, "cone angle"), "long_name %s", ln);
+  nc_close(id);
+  coning_outdir_free(o);
+  coning_units_free(u);
+}
+
 int main(void)
 {
   test_atomic();
+  test_json_nonfinite();
+  test_columns_netcdf();
   test_csv_end();
   test_fit_legends();
   return check_report("output_test");

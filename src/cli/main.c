@@ -63,12 +63,15 @@ static void progress_line(progress_state *s, double t, double frac,
   const double el = t - s->t0;
   const double eta = frac > 0 ? el * (1 - frac) / frac : -1;
   if (s->mode == PROGRESS_PLAIN) {
+    /* key=value, the free text last (it holds spaces) */
     if (eta >= 0)
-      fprintf(stderr, "progress %s %.4f elapsed_s %.3f eta_s %.3f\n", what,
-              frac, el, eta);
+      fprintf(stderr,
+              "progress fraction=%.4f elapsed_s=%.3f eta_s=%.3f "
+              "what=%s\n",
+              frac, el, eta, what);
     else
-      fprintf(stderr, "progress %s %.4f elapsed_s %.3f eta_s -\n", what, frac,
-              el);
+      fprintf(stderr, "progress fraction=%.4f elapsed_s=%.3f eta_s=- what=%s\n",
+              frac, el, what);
   } else {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "event", "progress");

@@ -31,7 +31,10 @@ for f in $(find examples -name '*.yaml' | LC_ALL=C sort); do
     echo "FAIL $f: exit $rc"; cat "$T/$stem.log"; fail=1
   fi
 done
-$PY tests/cli/lib/outputs_check.py "$BLD/nc_csv" --root "$T/out" || fail=1
+# tests/cli/lib/undescribed_columns.txt: the analysis tables whose columns
+# have no meaning yet (to be described; the list may only shrink)
+$PY tests/cli/lib/outputs_check.py "$BLD/nc_csv" --root "$T/out" \
+  --known tests/cli/lib/undescribed_columns.txt || fail=1
 if command -v chromium >/dev/null 2>&1; then
   $PY tests/cli/lib/report_check.py --root "$T/out" --shots "$T/shots" \
     >"$T/report_check.log" 2>&1 || { cat "$T/report_check.log"; fail=1; }

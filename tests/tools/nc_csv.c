@@ -52,7 +52,7 @@ int main(int argc, char **argv)
   size_t *len = calloc((size_t)nv + 1, sizeof *len), maxlen = 0;
   nc_type *type = calloc((size_t)nv + 1, sizeof *type);
   int *ndims = calloc((size_t)nv + 1, sizeof *ndims);
-  char (*name)[NC_MAX_NAME + 1] = calloc((size_t)nv + 1, sizeof *name);
+  char(*name)[NC_MAX_NAME + 1] = calloc((size_t)nv + 1, sizeof *name);
   for (int v = 0; v < nv; v++) {
     int dims[NC_MAX_VAR_DIMS];
     CHECK(nc_inq_var(id, v, name[v], &type[v], &ndims[v], dims, NULL));

@@ -162,9 +162,21 @@ static int write_grid(coning_outdir *o, const char *name,
                                       "theta_E", "delta_max", "tau_suppress"};
   static const char *const units[] = {"N m s/rad", "1",   "1",   "1",  "deg",
                                       "deg",       "deg", "1/s", "min"};
+  static const char *const docs[] = {
+      "interface viscosity c of the map cell",
+      "dissipation ratio rho of the cell (rho-bar / factor, Eq. 6)",
+      "dissipation ratio rho-bar of the cell",
+      "1 if delta_s < 0 at every cone angle in range, else 0",
+      "threshold cone angle theta_T (Eq. 17)",
+      "lowest cone angle with delta_s = 0 (growth onset)",
+      "equilibrium cone angle theta_E (downward zero of delta_s)",
+      "largest rate delta over theta (Eq. 18)",
+      "1/delta_max: rigid time constant that suppresses the instability"};
   coning_csv *csv;
   int rc = coning_csv_open(o, name, 9, names, units, &csv, err);
   if (rc) return rc;
+  if ((rc = coning_csv_describe(csv, docs, err)))
+    return coning_csv_end(csv, rc, err);
   for (size_t k = 0; k < (size_t)m->nc * m->nrho && !rc; k++) {
     const coning_aec_cr_cell *q = &cells[k];
     double row[9] = {q->c,
@@ -233,10 +245,26 @@ static int write_curves(coning_outdir *o, const char *name, const crv *cv,
     names[3 + i] = lab[i];
     units[3 + i] = "N m s/rad";
   }
+  const char *docs[3 + CONING_AEC_MAP_MAX_THETA];
+  char dl[CONING_AEC_MAP_MAX_THETA][96];
+  docs[0] = m->rho_axis ? "dissipation ratio rho (the map axis, Eq. 6)"
+                        : "dissipation ratio rho-bar (the map axis)";
+  docs[1] = "stability boundary: viscosity c below which the interface is "
+            "unstable at this rho";
+  docs[2] = "viscosity c at which the equilibrium cone angle theta_E is "
+            "reached at this rho";
+  for (int i = 0; i < cv->nT; i++) {
+    snprintf(dl[i], sizeof dl[i],
+             "viscosity c with threshold cone angle theta_T = %.4g deg",
+             m->theta_T[i] / DEG);
+    docs[3 + i] = dl[i];
+  }
   coning_csv *csv;
   int rc =
       coning_csv_open(o, name, (size_t)(3 + cv->nT), names, units, &csv, err);
   if (rc) return rc;
+  if ((rc = coning_csv_describe(csv, docs, err)))
+    return coning_csv_end(csv, rc, err);
   double row[3 + CONING_AEC_MAP_MAX_THETA];
   for (int k = 0; k < cv->n && !rc; k++) {
     row[0] = cv->rho[k];
@@ -452,9 +480,29 @@ static int write_verify(coning_outdir *o, const vpoint *vp, size_t np,
       "1",   "N m s/rad", "1",   "1",   "deg", "deg", "deg", "1",
       "min", "deg",       "deg", "deg", "deg", "deg", "deg", "1"};
   enum { NV = CONING_COUNT(vn) };
+  static const char *const vd[] = {
+      "factor on the bearing stiffness of this verification point",
+      "interface viscosity c of the point",
+      "dissipation ratio rho (Eq. 6)",
+      "dissipation ratio rho-bar",
+      "theory: threshold cone angle theta_T",
+      "theory: lowest cone angle of growth",
+      "theory: equilibrium cone angle theta_E",
+      "theory: 1 if stable at every cone angle",
+      "theory: rigid time constant that suppresses the instability",
+      "simulation: rotor cone angle where growth began",
+      "simulation: rotor equilibrium cone angle",
+      "simulation without the damper: rotor threshold cone angle",
+      "simulation: platform cone angle where growth began",
+      "simulation: platform equilibrium cone angle",
+      "simulation without the damper: platform threshold cone angle",
+      "simulations run for the point"};
+  _Static_assert(CONING_COUNT(vd) == NV, "cr_verify.csv docs");
   coning_csv *csv;
   int rc = coning_csv_open(o, "cr_verify.csv", NV, vn, vu, &csv, err);
   if (rc) return rc;
+  if ((rc = coning_csv_describe(csv, vd, err)))
+    return coning_csv_end(csv, rc, err);
   for (size_t q = 0; q < np && !rc; q++) {
     const vpoint *v = &vp[q];
     double row[NV] = {v->scale,

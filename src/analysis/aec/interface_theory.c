@@ -205,9 +205,34 @@ static int curves_compute(const coning_aec_theory *th, const it_settings *s,
 static int curves_write(const curves *cv, coning_outdir *o, const char *name,
                         coning_err *err)
 {
+  static const char *const col_docs[NCOL] = {
+      "cone angle theta of the m1 branch (Eq. 16)",
+      "bearing deflection phi",
+      "interface moment M",
+      "M-tilde (Eq. 17)",
+      "root m2 of Eq. (17b)",
+      "root m1 of Eq. (17b)",
+      "root m3 of Eq. (17b)",
+      "c~ m1 + tau_M1 - rho-bar M~ (> 0 stable, Eqs. 19/21)",
+      "rate delta = Re p1 (Eq. 18; > 0 grows)",
+      "rate Re p1 from the exact characteristic roots",
+      "delta_s = delta + delta_r (with the rigid-body rate)",
+      "delta_s from the exact roots",
+      "signed time constant 1/delta_s",
+      "flexible precession frequency m1 + Im p1",
+      "precession frequency from the exact roots",
+      "m1 mode shape: platform-axis cone angle about H",
+      "m1 mode shape: rotor-axis cone angle about H",
+      "c~ m2 + tau_M1 - rho-bar M~ (< 0 stable, m2 branch)",
+      "rate Re p2 of the m2 branch",
+      "delta_s of the frozen-stiffness eigenvalue of Eqs. (11a)-(11c)",
+      "frequency of the frozen-stiffness eigenvalue",
+      "signed time constant of the frozen-stiffness delta_s"};
   coning_csv *csv;
   int rc = coning_csv_open(o, name, NCOL, col_names, col_units, &csv, err);
   if (rc) return rc;
+  if ((rc = coning_csv_describe(csv, col_docs, err)))
+    return coning_csv_end(csv, rc, err);
   double row[NCOL];
   for (int k = 0; k < cv->n && !rc; k++) {
     for (int j = 0; j < NCOL; j++)

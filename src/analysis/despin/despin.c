@@ -488,8 +488,20 @@ static int write_windows(coning_job *job, const char *name, const ds_result *r,
   static const char *const units[] = {"s",           "deg",   "rad/s", "rad/s",
                                       "slug ft^2/s", "1",     "1",     "1",
                                       "ft lbf s",    "ft lbf"};
+  static const char *const docs[] = {
+      "centre of the averaging window (run.t_win)",
+      "window mean of the nutation angle theta",
+      "window mean of the rotor rate Omega relative to the platform",
+      "window mean of the platform spin omega1",
+      "window mean of the rotor's relative angular momentum P_alpha",
+      "window mean of D = Lambda_alpha - Lambda_phi (resonance: D = 0)",
+      "window mean of C* = L1 + p_alpha (Eq. 35)",
+      "window mean of K (Eq. 38d)",
+      "motor torque impulse over the window",
+      "window mean of the kinetic energy"};
   coning_csv *csv;
   int rc = coning_csv_open(job->out, name, 10, names, units, &csv, err);
+  if (!rc) rc = coning_csv_describe(csv, docs, err);
   for (size_t k = 0; k < r->nw && !rc; k++) {
     const ds_window *w = &r->w[k];
     double row[10] = {w->t,
@@ -569,9 +581,25 @@ static int mode_run(coning_job *job, coning_err *err)
     static const char *const units[] = {
         "s",      "deg",    "rad/s", "rad/s", "slug ft^2/s",
         "ft lbf", "ft lbf", "rad/s", "1",     "1"};
+    /* the model's own meanings where the column is one of its outputs */
+    const coning_quantity *q = c->model->outputs;
+    const int has = c->model->noutputs == CONING_DESPIN_NOUT;
+    const char *docs[] = {
+        "time since the start of the run",
+        has ? q[CONING_DESPIN_O_THETA].doc : "nutation angle theta",
+        has ? q[CONING_DESPIN_O_OMEGA1].doc : "platform spin omega1",
+        has ? q[CONING_DESPIN_O_OMEGA].doc : "rotor rate Omega",
+        has ? q[CONING_DESPIN_O_PALPHA].doc : "rotor momentum P_alpha",
+        "motor torque T_alpha on the rotor",
+        has ? q[CONING_DESPIN_O_ENERGY].doc : "kinetic energy",
+        has ? q[CONING_DESPIN_O_PLAT].doc : NULL,
+        "D = Lambda_alpha - Lambda_phi (resonance at D = 0)",
+        has ? q[CONING_DESPIN_O_YDOT].doc : NULL};
     if ((rc = coning_csv_open(job->out, "timeseries.csv", 10, names, units,
                               &csv, err)))
       return rc;
+    if ((rc = coning_csv_describe(csv, docs, err)))
+      return coning_csv_end(csv, rc, err);
   }
   rc = one_run(c, &p, csv, job->out && s->plots, &r, err);
   report(job->summary, "", &r, p.H);

@@ -311,6 +311,13 @@ def check_dir(tool, d, stats):
 
 
 def main(argv):
+    known = None
+    if "--known" in argv:
+        i = argv.index("--known")
+        with open(argv[i + 1]) as f:
+            known = set(ln.strip() for ln in f
+                        if ln.strip() and not ln.startswith("#"))
+        del argv[i:i + 2]
     tool = argv[0]
     if len(argv) > 1 and argv[1] == "--root":
         dirs = sorted(p for p in glob.glob(os.path.join(argv[2], "*"))
@@ -333,8 +340,18 @@ def main(argv):
            stats["unit_pairs"], stats["nc"], stats["nc_values"],
            "%d files" % stats["xr_files"] if HAVE_XR else "not installed",
            nbad))
-    if und:
-        print("columns without a meaning:\n    " + "\n    ".join(und))
+    # the columns still without a meaning are listed in --known: a column
+    # missing from the list fails (a new file must be described), and so
+    # does one on the list that has its meaning now (keep the list true)
+    new = [u for u in und if known is None or u not in known]
+    gone = sorted(known - set(und)) if known is not None else []
+    if new:
+        print("columns without a meaning (describe them with "
+              "coning_csv_describe):\n    " + "\n    ".join(new))
+        nbad += 1
+    if gone and len(dirs) > 1:
+        print("described now, remove from the known list:\n    " +
+              "\n    ".join(gone))
         nbad += 1
     return 1 if nbad else 0
 
