@@ -287,6 +287,194 @@ static void test_err_fields(void)
   coning_units_free(u);
 }
 
+/* Records (CONING_RECORD, CONING_RECORDS): a list of tagged mappings, each
+ * bound by its kind's fields with units, defaults and ranges; one nested
+ * record; every error names the record's place and the field. */
+typedef struct {
+  int kind;
+  double k, c, m;
+  double at[3];
+  size_t nat;
+  char on[32];
+} rec_t;
+typedef struct {
+  int kind;
+  double g;
+} sub_t;
+typedef struct {
+  int kind;
+  double C;
+  sub_t motor;
+  size_t has_motor;
+} rot_t;
+typedef struct {
+  rec_t d[3];
+  size_t nd;
+  rot_t r[2];
+  size_t nr;
+  double J;
+} recs_t;
+
+static const coning_param spring_f[] = {
+    CONING_FIELD_REAL(rec_t, k, "k", "N/m", NAN, 0, INFINITY, CONING_F_GT_MIN,
+                      "spring k"),
+    CONING_FIELD_REAL(rec_t, c, "c", "N s/m", 0.25, 0, INFINITY, 0, "dashpot"),
+    CONING_FIELD_REAL(rec_t, m, "mass", "kg", NAN, 0, INFINITY, CONING_F_GT_MIN,
+                      "mass"),
+    CONING_FIELD_VEC(rec_t, at, nat, "at", "m", -INFINITY, INFINITY, 0,
+                     "anchor"),
+    CONING_FIELD_STR(rec_t, on, "on", 0, NULL, "carrier"),
+};
+static const coning_param ring_f[] = {
+    /* the same struct member under another key: kinds share fields */
+    CONING_FIELD_REAL(rec_t, k, "beta", "kg m^2", NAN, 0, INFINITY,
+                      CONING_F_GT_MIN, "ring inertia"),
+    CONING_FIELD_STR(rec_t, on, "on", 0, NULL, "carrier"),
+};
+static const coning_record_kind rec_kinds[] = {
+    {"spring_mass", spring_f, CONING_COUNT(spring_f), "a spring-mass"},
+    {"ring", ring_f, CONING_COUNT(ring_f), "a ring"},
+};
+static const coning_param sub_f[] = {
+    CONING_FIELD_REAL(sub_t, g, "torque", "N m", 0, -INFINITY, INFINITY, 0,
+                      "torque"),
+};
+static const coning_record_kind sub_kinds[] = {
+    {"constant", sub_f, CONING_COUNT(sub_f), "constant torque"},
+    {"none", NULL, 0, "no motor"},
+};
+static const coning_param rot_f[] = {
+    CONING_FIELD_REAL(rot_t, C, "C", "kg m^2", NAN, 0, INFINITY,
+                      CONING_F_GT_MIN, "axial inertia"),
+    CONING_FIELD_RECORD(rot_t, motor, has_motor, "motor", sub_kinds, "law",
+                        sub_t, kind, "motor law"),
+};
+static const coning_record_kind rot_kinds[] = {
+    {"rotor", rot_f, CONING_COUNT(rot_f), "a rotor"},
+};
+static const coning_param rec_tab[] = {
+    CONING_PARAM_RECORDS(CONING_SEC_PARAM, recs_t, d, nd, "dampers", rec_kinds,
+                         "type", rec_t, kind, "dampers"),
+    CONING_PARAM_RECORDS(CONING_SEC_PARAM, recs_t, r, nr, "rotors", rot_kinds,
+                         NULL, rot_t, kind, "rotors"),
+    CONING_PARAM_REAL(CONING_SEC_PARAM, recs_t, J, "J", "kg m^2", 1, 0,
+                      INFINITY, 0, "inertia"),
+};
+
+static int bind_text(const char *text, recs_t *r, const coning_units *u,
+                     const char **sets, coning_err *err)
+{
+  coning_deck *d = NULL;
+  int rc = coning_deck_parse(&d, "rec.yaml", text, strlen(text), err);
+  for (size_t i = 0; !rc && sets && sets[i]; i++)
+    rc = coning_deck_set(d, sets[i], err);
+  memset(r, 0, sizeof *r);
+  coning_params_defaults(rec_tab, CONING_COUNT(rec_tab), r);
+  if (!rc)
+    rc = coning_deck_bind(d, coning_deck_get(d, "parameters"), "parameters",
+                          rec_tab, CONING_COUNT(rec_tab), CONING_SEC_PARAM, u,
+                          r, err);
+  if (!rc) { /* a sweep path through a record finds its field's row */
+    const coning_param *q =
+        coning_deck_param_at(d, "parameters.dampers[0].mass", rec_tab,
+                             CONING_COUNT(rec_tab), CONING_SEC_PARAM);
+    if (r->nd && r->d[0].kind == 0)
+      CHECK(q && !strcmp(q->key, "mass") && !strcmp(q->unit, "kg"),
+            "param_at: %s", q ? q->key : "NULL");
+    const coning_param *q2 =
+        coning_deck_param_at(d, "parameters.rotors[0].motor.torque", rec_tab,
+                             CONING_COUNT(rec_tab), CONING_SEC_PARAM);
+    if (r->nr && r->r[0].has_motor && r->r[0].motor.kind == 0)
+      CHECK(q2 && !strcmp(q2->unit, "N m"), "param_at nested");
+  }
+  coning_deck_free(d);
+  return rc;
+}
+
+static void test_records(void)
+{
+  coning_err err;
+  coning_units *u = coning_units_alloc(&err);
+  recs_t r;
+  const char *ok =
+      "parameters:\n"
+      "  dampers:\n"
+      "    - {type: spring_mass, k: \"2.385 lbf/ft\", mass: 0.75, at: [1, 0, "
+      "\"20 cm\"], on: wheel}\n"
+      "    - {type: ring, beta: \"3 slug ft^2\", on: platform}\n"
+      "  rotors: [{C: 0.5, motor: {law: constant, torque: \"2 ft lbf\"}}]\n";
+  CHECK_OK(bind_text(ok, &r, u, NULL, &err), &err);
+  CHECK(r.nd == 2 && r.d[0].kind == 0 && r.d[1].kind == 1, "kinds %zu", r.nd);
+  /* lbf/ft = 4.4482216152605 N / 0.3048 m exactly; the default c kept */
+  CHECK_REL(r.d[0].k, 2.385 * 4.4482216152605 / 0.3048, 1e-14);
+  CHECK(r.d[0].c == 0.25 && r.d[0].m == 0.75, "c %g m %g", r.d[0].c, r.d[0].m);
+  CHECK(r.d[0].nat == 3 && r.d[0].at[2] == 0.2, "at %zu", r.d[0].nat);
+  CHECK(!strcmp(r.d[0].on, "wheel") && !strcmp(r.d[1].on, "platform"), "on");
+  CHECK_REL(r.d[1].k, 3 * 14.59390293720636 * 0.3048 * 0.3048, 1e-14);
+  CHECK(r.nr == 1 && r.r[0].has_motor && r.r[0].motor.kind == 0, "motor");
+  CHECK_REL(r.r[0].motor.g, 2 * 1.3558179483314004, 1e-14);
+  CHECK(r.J == 1, "J default");
+  /* --set reaches into a record, adds one at the end, takes a mapping */
+  const char *sets[] = {"parameters.dampers[0].c=0.5 N s/m",
+                        "parameters.dampers[2]={type: ring, beta: 7, on: x}",
+                        NULL};
+  CHECK_OK(bind_text(ok, &r, u, sets, &err), &err);
+  CHECK(r.nd == 3 && r.d[0].c == 0.5 && r.d[2].kind == 1 && r.d[2].k == 7,
+        "--set records: %zu", r.nd);
+  const char *far[] = {"parameters.dampers[4].c=1", NULL};
+  CHECK(bind_text(ok, &r, u, far, &err) == CONING_EINPUT &&
+            strstr(err.msg, "index 4 beyond the list's 2 item(s)"),
+        "--set far index: %s", err.msg);
+  /* every error names the record and field where it is */
+  static const struct {
+    const char *text, *msg;
+  } bad[] = {
+      {"parameters:\n  dampers: [{type: spring_mass, k: 1, mas: 2}]\n",
+       "rec.yaml:2:39: parameters.dampers[0].mas: unknown key (did you mean "
+       "\"mass\"?)"},
+      {"parameters:\n  dampers: [{type: sprng_mass, k: 1}]\n",
+       "rec.yaml:2:20: parameters.dampers[0].type: expected one of "
+       "spring_mass|ring, got sprng_mass (did you mean \"spring_mass\"?)"},
+      {"parameters:\n  dampers: [{k: 1}]\n",
+       "rec.yaml:2:13: parameters.dampers[0]: missing type (expected one of "
+       "spring_mass|ring)"},
+      {"parameters:\n  dampers: [{type: spring_mass, k: 1}]\n",
+       "rec.yaml:2:13: parameters.dampers[0].mass: missing required field "
+       "(expected mass in kg)"},
+      {"parameters:\n  dampers:\n    - {type: ring, on: a, beta: \"2 kg\"}\n",
+       "rec.yaml:3:33: parameters.dampers[0].beta: unit \"kg\" has the wrong "
+       "dimension (expected kg m^2)"},
+      {"parameters:\n  dampers: [{type: ring, beta: -1}]\n",
+       "rec.yaml:2:32: parameters.dampers[0].beta: expected a positive value "
+       "in kg m^2, got -1 kg m^2"},
+      {"parameters:\n  dampers: {type: ring, beta: 1}\n",
+       "rec.yaml:2:12: parameters.dampers: expected a list of mappings "
+       "([{...}, "
+       "{...}]), got a mapping"},
+      {"parameters:\n  dampers: [ring]\n",
+       "rec.yaml:2:13: parameters.dampers[0]: expected a mapping of field: "
+       "value with type: one of spring_mass|ring, got a scalar"},
+      {"parameters:\n  dampers: [{type: ring, beta: 1}, {type: ring, beta: 1},"
+       " {type: ring, beta: 1}, {type: ring, beta: 1}]\n",
+       "rec.yaml:2:12: parameters.dampers: expected at most 3 entries (the "
+       "model's capacity), got 4"},
+      {"parameters:\n  rotors: [{C: 1, motor: {law: constant, torq: 2}}]\n",
+       "rec.yaml:2:42: parameters.rotors[0].motor.torq: unknown key (did you "
+       "mean \"torque\"?)"},
+      {"parameters:\n  rotors: [{C: 1, motor: {law: none, torque: 2}}]\n",
+       "rec.yaml:2:38: parameters.rotors[0].motor.torque: unknown key (valid "
+       "keys: see `coning models`)"},
+  };
+  for (size_t i = 0; i < CONING_COUNT(bad); i++) {
+    CHECK(bind_text(bad[i].text, &r, u, NULL, &err) == CONING_EINPUT &&
+              !strcmp(err.msg, bad[i].msg),
+          "bad record %zu:\n  got  %s\n  want %s", i, err.msg, bad[i].msg);
+    CHECK(err.line > 0 && err.key[0], "bad record %zu: fields %d %s", i,
+          err.line, err.key);
+  }
+  coning_units_free(u);
+}
+
 int main(void)
 {
   coning_init();
@@ -294,6 +482,7 @@ int main(void)
   test_nearest();
   test_set();
   test_paths();
+  test_records();
   test_bad_decks();
   test_err_fields();
   return check_report("deck_test");

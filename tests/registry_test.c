@@ -25,6 +25,14 @@ static void dump_params(const char *owner, const coning_param *t, size_t n)
            owner, q->key, q->unit, (int)q->type, q->section, q->offset, q->def,
            q->min, q->max, q->flags, q->choices ? q->choices : "(null)",
            q->maxlen, q->count_offset, q->doc);
+    if (q->type != CONING_RECORD && q->type != CONING_RECORDS) continue;
+    for (size_t k = 0; k < q->nkinds; k++) {
+      char o[256];
+      snprintf(o, sizeof o, "%s.%s:%s", owner, q->key, q->kinds[k].name);
+      printf("%s kind size=%zu tag=%s kind_off=%zu doc=%s\n", o, q->rec_size,
+             q->tag ? q->tag : "(null)", q->kind_offset, q->kinds[k].doc);
+      dump_params(o, q->kinds[k].fields, q->kinds[k].nfields);
+    }
   }
 }
 
@@ -59,6 +67,39 @@ static void dump(void)
 
 /* Rows of a parameter table: whole, inside the struct of `size` bytes. */
 static void check_params(const char *owner, const coning_param *t, size_t n,
+                         size_t size, int settings);
+
+/* A record parameter: its capacity inside the struct, each kind's fields
+ * inside one record, the kind index field too; kinds named when tagged. */
+static void check_records(const char *owner, const coning_param *q, size_t size)
+{
+  CHECK(q->kinds && q->nkinds > 0 && q->rec_size > 0,
+        "%s.%s: a record parameter needs kinds and a record size", owner,
+        q->key);
+  CHECK(q->offset + q->maxlen * q->rec_size <= size &&
+            q->count_offset + sizeof(size_t) <= size,
+        "%s.%s: %zu records of %zu bytes at %zu beyond %zu bytes", owner,
+        q->key, q->maxlen, q->rec_size, q->offset, size);
+  CHECK(q->kind_offset + sizeof(int) <= q->rec_size,
+        "%s.%s: kind index outside the record", owner, q->key);
+  CHECK(q->nkinds == 1 || q->tag, "%s.%s: several kinds need a tag key", owner,
+        q->key);
+  for (size_t k = 0; k < q->nkinds; k++) {
+    char o[256];
+    snprintf(o, sizeof o, "%s.%s:%s", owner, q->key,
+             q->kinds[k].name ? q->kinds[k].name : "?");
+    CHECK(q->kinds[k].name && q->kinds[k].doc, "%s: kind name and doc", o);
+    for (size_t j = 0; j < k; j++)
+      CHECK(strcmp(q->kinds[j].name, q->kinds[k].name), "%s: kind twice", o);
+    check_params(o, q->kinds[k].fields, q->kinds[k].nfields, q->rec_size, 2);
+    for (size_t f = 0; f < q->kinds[k].nfields; f++)
+      CHECK(!q->tag || strcmp(q->kinds[k].fields[f].key, q->tag),
+            "%s: a field may not be named as the tag", o);
+  }
+}
+
+/* settings: 0 model parameters, 1 analysis settings, 2 record fields */
+static void check_params(const char *owner, const coning_param *t, size_t n,
                          size_t size, int settings)
 {
   for (size_t i = 0; i < n; i++) {
@@ -69,10 +110,15 @@ static void check_params(const char *owner, const coning_param *t, size_t n,
           owner, i);
     if (!q->key) continue;
     CHECK(q->unit && q->doc && q->doc[0], "%s.%s: unit and doc", owner, q->key);
-    CHECK(settings ? q->section == CONING_SEC_SETTINGS
-                   : q->section == CONING_SEC_PARAM ||
-                         q->section == CONING_SEC_INITIAL,
+    CHECK(settings == 2   ? q->section == CONING_SEC_FIELD
+          : settings == 1 ? q->section == CONING_SEC_SETTINGS
+                          : q->section == CONING_SEC_PARAM ||
+                                q->section == CONING_SEC_INITIAL,
           "%s.%s: section %d", owner, q->key, q->section);
+    if (q->type == CONING_RECORD || q->type == CONING_RECORDS) {
+      check_records(owner, q, size);
+      continue;
+    }
     size_t w = q->type == CONING_REAL  ? sizeof(double)
                : q->type == CONING_VEC ? q->maxlen * sizeof(double)
                : q->type == CONING_STR ? q->maxlen

@@ -87,6 +87,14 @@ int coning_deck_bind(const coning_deck *d, const coning_node *map,
 const char *coning_deck_where_path(const coning_deck *d, const char *path,
                                    char *buf, size_t len);
 
+/* The parameter row a dotted path names, through records: for
+ * "parameters.dampers[1].c" the field `c` of the kind that the deck's
+ * parameters.dampers[1] has (its tag), for "parameters.J11" the row J11
+ * of tab in `section`. NULL if the path names no row. */
+const coning_param *coning_deck_param_at(const coning_deck *d, const char *path,
+                                         const coning_param *tab, size_t n,
+                                         int section);
+
 /* Edit distance, for "did you mean" (exposed for tests). */
 size_t coning_edit_distance(const char *a, const char *b);
 /* The valid name nearest to key among names (NULL-terminated), or NULL if

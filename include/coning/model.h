@@ -51,14 +51,18 @@ typedef enum {
   CONING_BOOL,     /* int 0/1: true/false, yes/no, on/off */
   CONING_ENUM,     /* int index into choices "a|b|c" */
   CONING_VEC,      /* double[maxlen], count in a size_t at count_offset */
-  CONING_STR       /* char[maxlen] (file names, labels) */
+  CONING_STR,      /* char[maxlen] (file names, labels) */
+  CONING_RECORD,   /* one mapping of named fields: a struct (see below) */
+  CONING_RECORDS   /* a list of such mappings: struct[maxlen], count at
+                      count_offset (rotors, dampers, ...) */
 } coning_type;
 
 /* Sections of a deck a parameter belongs to. */
 enum {
   CONING_SEC_PARAM = 0, /* deck key `parameters:` */
   CONING_SEC_INITIAL,   /* deck key `initial:` */
-  CONING_SEC_SETTINGS   /* an analysis's settings, deck key `run:` */
+  CONING_SEC_SETTINGS,  /* an analysis's settings, deck key `run:` */
+  CONING_SEC_FIELD      /* a field of a record (CONING_RECORD, _RECORDS) */
 };
 
 /* Flags on a parameter. */
@@ -71,6 +75,8 @@ enum {
                              file names and are kept as written */
 };
 
+typedef struct coning_record_kind coning_record_kind;
+
 typedef struct {
   const char *key;  /* deck key: "I11_bar" */
   const char *unit; /* SI unit for udunits: "kg m^2"; "1" if dimensionless */
@@ -82,10 +88,41 @@ typedef struct {
   unsigned flags;      /* CONING_F_* */
   const char *choices; /* ENUM: "cubic|piecewise|quintic|table";
                           STR with CONING_F_PATH: words that are not files */
-  size_t maxlen;       /* VEC and STR capacity */
-  size_t count_offset; /* VEC: offsetof the size_t element count */
+  size_t maxlen;       /* VEC and STR capacity; RECORDS: records */
+  size_t count_offset; /* VEC, RECORD(S): offsetof the size_t count (a
+                          RECORD's is 0 or 1: given or not) */
   const char *doc;     /* one line, with the paper symbol and seed/eq */
+  /* RECORD and RECORDS only: the kinds of record (a table of fields each),
+   * the key that selects the kind when there are several ("type"), the
+   * bytes per record, and the int field of the record that receives the
+   * kind's index. */
+  const coning_record_kind *kinds;
+  size_t nkinds;
+  const char *tag;
+  size_t rec_size;
+  size_t kind_offset;
 } coning_param;
+
+/* Records: a parameter holding one mapping (CONING_RECORD) or a list of
+ * mappings (CONING_RECORDS) of named fields, each value with its unit and
+ * range, e.g. under parameters:
+ *   rotors:  [{name: wheel, axis: [0, 0, 1], C: "0.5 kg m^2"}]
+ *   dampers: [{type: pendulum, on: platform, mass: "0.2 kg", ...}]
+ * The record is a plain struct of the parameters struct (a fixed-capacity
+ * array of them for a list); a kind is one table of fields
+ * (CONING_FIELD_* rows, offsets into that struct). With several kinds the
+ * record's `tag` key names its kind and selects the table; kinds may share
+ * fields of the struct (the same offset under two keys). A field may itself
+ * be a record or a list of records. Deck messages name the record's place
+ * ("parameters.dampers[1].mass"), and so may derive() through
+ * coning_errk: the case set-up finds that path in the deck. */
+struct coning_record_kind {
+  const char *name; /* the tag's value that selects it ("pendulum"); for a
+                       record of one kind, its name in documentation */
+  const coning_param *fields; /* CONING_FIELD_* rows */
+  size_t nfields;
+  const char *doc; /* one line: what this kind of record is, its source */
+};
 
 /* A named scalar: a derived quantity (offset into params) or an output
  * column (offset unused). `disp` is the display unit written in CSV headers
@@ -208,6 +245,15 @@ const coning_param *coning_param_find(const coning_param *tab, size_t n,
 /* Set every parameter of the table to its default (NAN for required ones,
  * zero counts for vectors, first choice for enums). */
 void coning_params_defaults(const coning_param *tab, size_t n, void *dst);
+/* The kind of record named `name` among q's kinds (q a RECORD or RECORDS
+ * parameter), or NULL. */
+const coning_record_kind *coning_record_kind_find(const coning_param *q,
+                                                  const char *name);
+/* The kind of record r (the struct of one record of q). */
+const coning_record_kind *coning_record_kind_of(const coning_param *q,
+                                                const void *r);
+/* Record i of q in the parameters struct base (NULL beyond the count). */
+const void *coning_record_at(const coning_param *q, const void *base, size_t i);
 
 /* ---- table rows -------------------------------------------------------------
  * The one vocabulary for every model's and analysis's tables: a macro per
@@ -260,6 +306,52 @@ void coning_params_defaults(const coning_param *tab, size_t n, void *dst);
     .offset = offsetof(S, f), .def = NAN, .flags = (flags_),                   \
     .choices = (words), .maxlen = sizeof(((S *)0)->f), .doc = (doc_)           \
   }
+
+/* Records (see coning_record_kind): a list of up to the field's capacity
+ * (an array member f of S, count in the size_t member nf) or one record
+ * (member f, presence in nf: 0 or 1), of the kinds in the array `kinds_`
+ * (coning_record_kind[]); tag_ the key selecting the kind (NULL: one kind),
+ * R the record struct and kindf its int member receiving the kind index. */
+#define CONING_PARAM_RECORDS(sec, S, f, nf, key_, kinds_, tag_, R, kindf,      \
+                             doc_)                                             \
+  {                                                                            \
+    .key = (key_), .unit = "1", .type = CONING_RECORDS, .section = (sec),      \
+    .offset = offsetof(S, f),                                                  \
+    .maxlen = sizeof(((S *)0)->f) / sizeof(((S *)0)->f[0]),                    \
+    .count_offset = offsetof(S, nf), .doc = (doc_), .kinds = (kinds_),         \
+    .nkinds = CONING_COUNT(kinds_), .tag = (tag_),                             \
+    .rec_size = sizeof(((S *)0)->f[0]), .kind_offset = offsetof(R, kindf)      \
+  }
+#define CONING_PARAM_RECORD(sec, S, f, nf, key_, kinds_, tag_, R, kindf, doc_) \
+  {                                                                            \
+    .key = (key_), .unit = "1", .type = CONING_RECORD, .section = (sec),       \
+    .offset = offsetof(S, f), .maxlen = 1, .count_offset = offsetof(S, nf),    \
+    .doc = (doc_), .kinds = (kinds_), .nkinds = CONING_COUNT(kinds_),          \
+    .tag = (tag_), .rec_size = sizeof(((S *)0)->f),                            \
+    .kind_offset = offsetof(R, kindf)                                          \
+  }
+/* Fields of a record (R the record struct): the parameter rows in section
+ * CONING_SEC_FIELD. */
+#define CONING_FIELD_REAL(R, f, key_, unit_, def_, lo, hi, flags_, doc_)       \
+  CONING_PARAM_REAL(CONING_SEC_FIELD, R, f, key_, unit_, def_, lo, hi, flags_, \
+                    doc_)
+#define CONING_FIELD_INT(R, f, key_, def_, lo, hi, doc_)                       \
+  CONING_PARAM_INT(CONING_SEC_FIELD, R, f, key_, def_, lo, hi, doc_)
+#define CONING_FIELD_BOOL(R, f, key_, def_, doc_)                              \
+  CONING_PARAM_BOOL(CONING_SEC_FIELD, R, f, key_, def_, doc_)
+#define CONING_FIELD_ENUM(R, f, key_, choices_, def_, doc_)                    \
+  CONING_PARAM_ENUM(CONING_SEC_FIELD, R, f, key_, choices_, def_, doc_)
+#define CONING_FIELD_VEC(R, f, nf, key_, unit_, lo, hi, flags_, doc_)          \
+  CONING_PARAM_VEC(CONING_SEC_FIELD, R, f, nf, key_, unit_, lo, hi, flags_,    \
+                   doc_)
+#define CONING_FIELD_STR(R, f, key_, flags_, words, doc_)                      \
+  CONING_PARAM_STR(CONING_SEC_FIELD, R, f, key_, flags_, words, doc_)
+#define CONING_FIELD_RECORD(R, f, nf, key_, kinds_, tag_, R2, kindf, doc_)     \
+  CONING_PARAM_RECORD(CONING_SEC_FIELD, R, f, nf, key_, kinds_, tag_, R2,      \
+                      kindf, doc_)
+#define CONING_FIELD_RECORDS(R, f, nf, key_, kinds_, tag_, R2, kindf, doc_)    \
+  CONING_PARAM_RECORDS(CONING_SEC_FIELD, R, f, nf, key_, kinds_, tag_, R2,     \
+                       kindf, doc_)
 
 /* A derived quantity (a double field of the params struct, written by
  * derive()) and an output column; the _DISP forms give the display unit

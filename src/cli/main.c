@@ -67,6 +67,10 @@ static const char *type_name(const coning_param *q)
     return "list";
   case CONING_STR:
     return "string";
+  case CONING_RECORD:
+    return "record";
+  case CONING_RECORDS:
+    return "records";
   }
   return "?";
 }
@@ -80,14 +84,27 @@ static const char *choice(const coning_param *q, int k)
   return c;
 }
 
-static void print_table(const coning_param *t, size_t n, int section,
-                        const char *head)
+static void print_rows(const coning_param *t, size_t n, int section,
+                       int indent);
+
+/* A record parameter's kinds, each with its fields, below its row. */
+static void print_kinds(const coning_param *q, int indent)
 {
-  int any = 0;
+  for (size_t k = 0; k < q->nkinds; k++) {
+    const coning_record_kind *rk = &q->kinds[k];
+    if (q->tag)
+      printf("%*s%s: %s -- %s\n", indent + 4, "", q->tag, rk->name, rk->doc);
+    else
+      printf("%*s%s -- fields:\n", indent + 4, "", rk->doc);
+    print_rows(rk->fields, rk->nfields, CONING_SEC_FIELD, indent + 6);
+  }
+}
+
+static void print_rows(const coning_param *t, size_t n, int section, int indent)
+{
   for (size_t i = 0; i < n; i++) {
     const coning_param *q = &t[i];
     if (q->section != section) continue;
-    if (!any++) printf("  %s:\n", head);
     char def[64];
     if (q->type == CONING_REAL)
       snprintf(def, sizeof def,
@@ -97,6 +114,10 @@ static void print_table(const coning_param *t, size_t n, int section,
                q->def);
     else if (q->type == CONING_VEC || q->type == CONING_STR)
       snprintf(def, sizeof def, "-");
+    else if (q->type == CONING_RECORDS)
+      snprintf(def, sizeof def, "<= %zu", q->maxlen);
+    else if (q->type == CONING_RECORD)
+      snprintf(def, sizeof def, "optional");
     else if (q->type == CONING_ENUM) {
       const char *c = choice(q, (int)q->def);
       snprintf(def, sizeof def, "%.*s", (int)strcspn(c, "|"), c);
@@ -104,11 +125,26 @@ static void print_table(const coning_param *t, size_t n, int section,
       snprintf(def, sizeof def, "%s", q->def != 0 ? "true" : "false");
     else
       snprintf(def, sizeof def, "%g", q->def);
-    printf("    %-16s %-12s %-10s %-10s %s\n", q->key,
+    const int w = 16 - (indent - 4) > 8 ? 16 - (indent - 4) : 8;
+    printf("%*s%-*s %-12s %-10s %-10s %s\n", indent, "", w, q->key,
            strcmp(q->unit, "1") ? q->unit : "-",
            q->type == CONING_ENUM ? "choice" : type_name(q), def, q->doc);
-    if (q->type == CONING_ENUM) printf("    %-16s one of %s\n", "", q->choices);
+    if (q->type == CONING_ENUM)
+      printf("%*s%-*s one of %s\n", indent, "", w, "", q->choices);
+    if (q->type == CONING_RECORD || q->type == CONING_RECORDS)
+      print_kinds(q, indent);
   }
+}
+
+static void print_table(const coning_param *t, size_t n, int section,
+                        const char *head)
+{
+  int any = 0;
+  for (size_t i = 0; i < n && !any; i++)
+    any = t[i].section == section;
+  if (!any) return;
+  printf("  %s:\n", head);
+  print_rows(t, n, section, 4);
 }
 
 /* `coning models`: every model with its parameters (units, meanings);
@@ -163,47 +199,81 @@ static int cmd_analyses(void)
   return 0;
 }
 
-static void print_values(const coning_param *t, size_t n, int section,
-                         const void *base, const char *head)
+static void print_value_rows(const coning_param *t, size_t n, int section,
+                             const void *base, int indent);
+
+static void print_value_rows(const coning_param *t, size_t n, int section,
+                             const void *base, int indent)
 {
   const char *b = base;
-  int any = 0;
   for (size_t i = 0; i < n; i++) {
     const coning_param *q = &t[i];
     if (q->section != section) continue;
-    if (!any++) printf("%s:\n", head);
     const char *u = strcmp(q->unit, "1") ? q->unit : "";
+    const int w = 18 - (indent - 2) > 8 ? 18 - (indent - 2) : 8;
     switch (q->type) {
     case CONING_REAL: {
       const double v = *(const double *)(b + q->offset);
       if (isnan(v)) /* an optional parameter left out */
-        printf("  %-18s = (not given)\n", q->key);
+        printf("%*s%-*s = (not given)\n", indent, "", w, q->key);
       else
-        printf("  %-18s = %-.10g %s\n", q->key, v, u);
+        printf("%*s%-*s = %-.10g %s\n", indent, "", w, q->key, v, u);
       break;
     }
     case CONING_INT:
     case CONING_BOOL:
-      printf("  %-18s = %d\n", q->key, *(const int *)(b + q->offset));
+      printf("%*s%-*s = %d\n", indent, "", w, q->key,
+             *(const int *)(b + q->offset));
       break;
     case CONING_ENUM: {
       const char *c = choice(q, *(const int *)(b + q->offset));
-      printf("  %-18s = %.*s\n", q->key, (int)strcspn(c, "|"), c);
+      printf("%*s%-*s = %.*s\n", indent, "", w, q->key, (int)strcspn(c, "|"),
+             c);
       break;
     }
     case CONING_STR:
-      printf("  %-18s = %s\n", q->key, b + q->offset);
+      printf("%*s%-*s = %s\n", indent, "", w, q->key, b + q->offset);
       break;
     case CONING_VEC: {
       size_t cnt = *(const size_t *)(b + q->count_offset);
-      printf("  %-18s = [", q->key);
+      printf("%*s%-*s = [", indent, "", w, q->key);
       for (size_t j = 0; j < cnt; j++)
         printf("%s%.10g", j ? ", " : "", ((const double *)(b + q->offset))[j]);
       printf("] %s\n", u);
       break;
     }
+    case CONING_RECORD:
+    case CONING_RECORDS: {
+      const size_t cnt = *(const size_t *)(b + q->count_offset);
+      if (!cnt) printf("%*s%-*s = (none)\n", indent, "", w, q->key);
+      for (size_t j = 0; j < cnt; j++) {
+        const void *r = coning_record_at(q, base, j);
+        const coning_record_kind *k = coning_record_kind_of(q, r);
+        if (q->type == CONING_RECORDS)
+          printf("%*s%s[%zu]%s%s:\n", indent, "", q->key, j, q->tag ? " " : "",
+                 q->tag && k ? k->name : "");
+        else
+          printf("%*s%s%s%s:\n", indent, "", q->key, q->tag ? " " : "",
+                 q->tag && k ? k->name : "");
+        if (k)
+          print_value_rows(k->fields, k->nfields, CONING_SEC_FIELD, r,
+                           indent + 2);
+      }
+      break;
+    }
     }
   }
+}
+
+static void print_values(const coning_param *t, size_t n, int section,
+                         const void *base, const char *head)
+{
+  int any = 0;
+  for (size_t i = 0; i < n && !any; i++)
+    any = t[i].section == section;
+  if (!any) return;
+  printf("%s:\n", head);
+  print_value_rows(t, n, section, base, 2);
 }
 
 static int load_case(const char *path, char **sets, int nsets, coning_units **u,

@@ -306,15 +306,17 @@ static void unplace(coning_node *n)
 }
 
 /* The node a --set value stands for: a list when written in brackets
- * ("[1, 0, 0]", items may carry units: ["2 deg", 0]), else the text as
- * one quoted scalar. */
+ * ("[1, 0, 0]", items may carry units: ["2 deg", 0]), a mapping when
+ * written in braces (a record: "{type: ring, beta: 0.2}"), else the text
+ * as one quoted scalar. */
 static coning_node *set_value(const char *path, const char *value,
                               coning_err *err)
 {
   const char *v = value;
   while (isspace((unsigned char)*v))
     v++;
-  if (*v != '[') {
+  const int map = *v == '{';
+  if (*v != '[' && !map) {
     coning_node *n = node_new(CONING_NODE_SCALAR, 0, 0);
     if (!n || !(n->text = strdup(value))) {
       node_free(n);
@@ -332,24 +334,52 @@ static coning_node *set_value(const char *path, const char *value,
   }
   yaml_parser_set_input_string(&parser, (const unsigned char *)v, strlen(v));
   coning_node *n = NULL;
+  const char *want = map ? "a mapping {key: value, ...}" : "a list [a, b, ...]";
   if (!yaml_parser_load(&parser, &doc)) {
-    coning_errf(err, CONING_EINPUT,
-                "--set %s: expected a list [a, b, ...], "
-                "got \"%s\" (%s)",
-                path, value, parser.problem ? parser.problem : "malformed");
+    coning_errf(err, CONING_EINPUT, "--set %s: expected %s, got \"%s\" (%s)",
+                path, want, value,
+                parser.problem ? parser.problem : "malformed");
     yaml_parser_delete(&parser);
     return NULL;
   }
   yaml_node_t *root = yaml_document_get_root_node(&doc);
-  if (!root || root->type != YAML_SEQUENCE_NODE)
-    coning_errf(err, CONING_EINPUT,
-                "--set %s: expected a list [a, b, ...], got \"%s\"", path,
-                value);
+  if (!root || root->type != (map ? YAML_MAPPING_NODE : YAML_SEQUENCE_NODE))
+    coning_errf(err, CONING_EINPUT, "--set %s: expected %s, got \"%s\"", path,
+                want, value);
   else if ((n = convert(&doc, root, "--set", 0, err)))
     unplace(n);
   yaml_document_delete(&doc);
   yaml_parser_delete(&parser);
   return n;
+}
+
+/* Item k of the list in part "name[k]" (br points at its '['): *slot is
+ * where the item is kept; for the leaf (an item may be added) *slot is
+ * NULL when k is the list's length. */
+static int set_index(const char *path, coning_node *seq, const char *br,
+                     int leaf, coning_node ***slot, coning_err *err)
+{
+  char *end;
+  const unsigned long k = strtoul(br + 1, &end, 10);
+  if (end == br + 1 || *end != ']' || end[1])
+    return coning_errf(err, CONING_EINPUT,
+                       "--set %s: expected an index name[k] (k = 0, 1, ...)",
+                       path);
+  if (!seq || seq->kind != CONING_NODE_SEQ)
+    return coning_errf(err, CONING_EINPUT,
+                       "--set %s: an index [%lu] needs a list in the deck",
+                       path, k);
+  if (k < seq->n) {
+    *slot = &seq->vals[k];
+    return CONING_OK;
+  }
+  if (leaf && k == seq->n) { /* one more item at the end: *slot NULL */
+    *slot = NULL;
+    return CONING_OK;
+  }
+  return coning_errf(err, CONING_EINPUT,
+                     "--set %s: index %lu beyond the list's %zu item(s)", path,
+                     k, seq->n);
 }
 
 int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
@@ -364,6 +394,10 @@ int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
   char *part = strtok_r(buf, ".", &save);
   while (part) {
     char *next = strtok_r(NULL, ".", &save);
+    /* "dampers[1]": item 1 of the list dampers (which must exist, but
+     * for the leaf, whose index may be one past the end: an item added) */
+    char *br = strchr(part, '[');
+    if (br) *br = '\0';
     if (n->kind != CONING_NODE_MAP)
       return coning_errf(err, CONING_EINPUT,
                          "--set %s: \"%s\" is inside a value that is not a "
@@ -376,6 +410,29 @@ int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
         child = n->vals[i];
         break;
       }
+    if (br) {
+      *br = '[';
+      coning_node **slot = NULL;
+      int rc = set_index(path, child, br, !next, &slot, err);
+      if (rc) return rc;
+      if (!next) {
+        coning_node *v = set_value(path, value, err);
+        if (!v) return err ? err->code : CONING_EINPUT;
+        if (!slot) {
+          if (node_push(child, NULL, v)) {
+            node_free(v);
+            return coning_errf(err, CONING_ENOMEM, "--set: out of memory");
+          }
+          return CONING_OK;
+        }
+        node_free(*slot);
+        *slot = v;
+        return CONING_OK;
+      }
+      n = *slot;
+      part = next;
+      continue;
+    }
     if (!next) { /* the leaf: replace or add a value */
       coning_node *v = set_value(path, value, err);
       if (!v) return err ? err->code : CONING_EINPUT;
@@ -537,6 +594,43 @@ const char *coning_deck_where_path(const coning_deck *d, const char *path,
   return buf;
 }
 
+const coning_param *coning_deck_param_at(const coning_deck *d, const char *path,
+                                         const coning_param *tab, size_t n,
+                                         int section)
+{
+  char buf[512];
+  if (strlen(path) >= sizeof buf) return NULL;
+  strcpy(buf, path);
+  char *p = strchr(buf, '.'); /* past the section's name */
+  if (!p) return NULL;
+  for (p++;;) {
+    const size_t l = strcspn(p, ".[");
+    char name[128];
+    if (l == 0 || l >= sizeof name) return NULL;
+    memcpy(name, p, l);
+    name[l] = '\0';
+    const coning_param *q = coning_param_find(tab, n, section, name);
+    if (!q) return NULL;
+    char *end = p + l;
+    if (*end == '[') end = strchr(end, ']') ? strchr(end, ']') + 1 : end;
+    if (!*end) return q;
+    if (*end != '.' || (q->type != CONING_RECORD && q->type != CONING_RECORDS))
+      return NULL;
+    /* into the record: its kind from the deck's tag */
+    *end = '\0';
+    const coning_node *rec = coning_deck_get(d, buf);
+    *end = '.';
+    const coning_record_kind *k = q->nkinds ? &q->kinds[0] : NULL;
+    if (q->tag) {
+      const char *tv = coning_node_text(coning_node_get(rec, q->tag));
+      k = tv ? coning_record_kind_find(q, tv) : NULL;
+    }
+    if (!k) return NULL;
+    tab = k->fields, n = k->nfields, section = CONING_SEC_FIELD;
+    p = end + 1;
+  }
+}
+
 /* ---- did you mean ------------------------------------------------------- */
 
 size_t coning_edit_distance(const char *a, const char *b)
@@ -677,6 +771,14 @@ static int is_scheme(const char *s)
   return c && c > s && !memchr(s, '/', (size_t)(c - s));
 }
 
+static int bind_map(const coning_deck *d, const coning_node *map,
+                    const char *path, const coning_param *tab, size_t n,
+                    int section, const char *skip, const coning_units *u,
+                    char *base, coning_err *err);
+static int bind_records(const coning_deck *d, const coning_node *v,
+                        const char *key, const coning_param *q,
+                        const coning_units *u, char *base, coning_err *err);
+
 static int bind_one(const coning_deck *d, const coning_node *v,
                     const char *path, const coning_param *q,
                     const coning_units *u, char *base, coning_err *err)
@@ -806,17 +908,128 @@ static int bind_one(const coning_deck *d, const coning_node *v,
     *(size_t *)(base + q->count_offset) = n;
     return CONING_OK;
   }
+  case CONING_RECORD:
+  case CONING_RECORDS:
+    return bind_records(d, v, key, q, u, base, err);
   }
   return coning_errf(err, CONING_EINTERNAL, "%s: bad parameter type", key);
 }
 
-int coning_deck_bind(const coning_deck *d, const coning_node *map,
-                     const char *path, const coning_param *tab, size_t n,
-                     int section, const coning_units *u, void *dst,
-                     coning_err *err)
+/* "a|b|c": the names of q's kinds of record. */
+static void kinds_text(const coning_param *q, char *buf, size_t len)
+{
+  size_t o = 0;
+  buf[0] = '\0';
+  for (size_t k = 0; k < q->nkinds && o < len; k++)
+    o += (size_t)snprintf(buf + o, len - o, "%s%s", k ? "|" : "",
+                          q->kinds[k].name ? q->kinds[k].name : "?");
+}
+
+/* One record: the mapping v, bound by the fields of its kind into rec.
+ * key names it ("parameters.dampers[1]"). */
+static int bind_record(const coning_deck *d, const coning_node *v,
+                       const char *key, const coning_param *q,
+                       const coning_units *u, char *rec, coning_err *err)
+{
+  char at[600], kinds[300], what[400];
+  coning_node_where(d, v, at, sizeof at);
+  kinds_text(q, kinds, sizeof kinds);
+  if (v->kind != CONING_NODE_MAP) {
+    snprintf(what, sizeof what, "a mapping of field: value%s%s%s",
+             q->tag ? " with " : "", q->tag ? q->tag : "",
+             q->tag ? ": one of " : "");
+    if (q->tag) strncat(what, kinds, sizeof what - strlen(what) - 1);
+    return placed(
+        coning_errf(err, CONING_EINPUT, "%s: %s: expected %s, got %s", at, key,
+                    what,
+                    v->kind == CONING_NODE_SEQ ? "a sequence" : "a scalar"),
+        err, d, v, key, what);
+  }
+  int k = 0;
+  if (q->tag) {
+    const coning_node *t = coning_node_get(v, q->tag);
+    char tkey[300];
+    snprintf(tkey, sizeof tkey, "%s.%s", key, q->tag);
+    if (!t)
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: missing %s (expected one of %s)", at,
+                                key, q->tag, kinds),
+                    err, d, v, tkey, kinds);
+    const char *name = coning_node_text(t);
+    const coning_record_kind *rk = name ? coning_record_kind_find(q, name) : 0;
+    if (!rk) {
+      const char *names[64];
+      size_t m = 0;
+      for (size_t j = 0; j < q->nkinds && m < 63; j++)
+        if (q->kinds[j].name) names[m++] = q->kinds[j].name;
+      names[m] = NULL;
+      const char *near = name ? coning_nearest(name, names) : NULL;
+      coning_node_where(d, t, at, sizeof at);
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected one of %s, got %s%s%s%s", at,
+                                tkey, kinds,
+                                name ? name : "a mapping or sequence",
+                                near ? " (did you mean \"" : "",
+                                near ? near : "", near ? "\"?)" : ""),
+                    err, d, t, tkey, kinds);
+    }
+    k = (int)(rk - q->kinds);
+  }
+  const coning_record_kind *rk = &q->kinds[k];
+  memset(rec, 0, q->rec_size);
+  coning_params_defaults(rk->fields, rk->nfields, rec);
+  *(int *)(rec + q->kind_offset) = k;
+  return bind_map(d, v, key, rk->fields, rk->nfields, CONING_SEC_FIELD, q->tag,
+                  u, rec, err);
+}
+
+/* A RECORD (one mapping) or RECORDS (a list of them) parameter q at the
+ * node v, into the parameters struct base. */
+static int bind_records(const coning_deck *d, const coning_node *v,
+                        const char *key, const coning_param *q,
+                        const coning_units *u, char *base, coning_err *err)
+{
+  char at[600], ki[300];
+  size_t *count = (size_t *)(base + q->count_offset);
+  *count = 0;
+  if (q->type == CONING_RECORD) {
+    if (bind_record(d, v, key, q, u, base + q->offset, err)) return err->code;
+    *count = 1;
+    return CONING_OK;
+  }
+  coning_node_where(d, v, at, sizeof at);
+  if (v->kind != CONING_NODE_SEQ)
+    return placed(
+        coning_errf(err, CONING_EINPUT,
+                    "%s: %s: expected a list of mappings ([{...}, "
+                    "{...}]), got a %s",
+                    at, key, v->kind == CONING_NODE_MAP ? "mapping" : "scalar"),
+        err, d, v, key, "a list of mappings");
+  if (v->n > q->maxlen)
+    return placed(coning_errf(err, CONING_EINPUT,
+                              "%s: %s: expected at most %zu entries (the "
+                              "model's capacity), got %zu",
+                              at, key, q->maxlen, v->n),
+                  err, d, v, key, "fewer entries");
+  for (size_t i = 0; i < v->n; i++) {
+    snprintf(ki, sizeof ki, "%s[%zu]", key, i);
+    if (bind_record(d, v->vals[i], ki, q, u, base + q->offset + i * q->rec_size,
+                    err))
+      return err->code;
+    *count = i + 1;
+  }
+  return CONING_OK;
+}
+
+/* Bind the entries of map to the rows of tab in `section` (skip: a key
+ * that is not a field, a record's tag), then check the required ones. */
+static int bind_map(const coning_deck *d, const coning_node *map,
+                    const char *path, const coning_param *tab, size_t n,
+                    int section, const char *skip, const coning_units *u,
+                    char *base, coning_err *err)
 {
   char at[600];
-  char *base = dst;
+  const int field = section == CONING_SEC_FIELD;
   if (map && map->kind != CONING_NODE_MAP)
     return placed(coning_errf(err, CONING_EINPUT,
                               "%s: %s: expected a mapping of key: value",
@@ -824,12 +1037,14 @@ int coning_deck_bind(const coning_deck *d, const coning_node *map,
                   err, d, map, path, "a mapping of key: value");
   for (size_t i = 0; map && i < map->n; i++) {
     const char *key = map->keys[i]->text;
+    if (skip && !strcmp(key, skip)) continue;
     const coning_param *q = coning_param_find(tab, n, section, key);
     if (!q) {
       const char *names[256];
       size_t m = 0;
-      for (size_t j = 0; j < n && m < 255; j++)
+      for (size_t j = 0; j < n && m < 254; j++)
         if (tab[j].section == section) names[m++] = tab[j].key;
+      if (skip) names[m++] = skip;
       names[m] = NULL;
       const char *near = coning_nearest(key, names);
       coning_node_where(d, map->keys[i], at, sizeof at);
@@ -860,11 +1075,19 @@ int coning_deck_bind(const coning_deck *d, const coning_node *map,
       char full[300];
       snprintf(full, sizeof full, "%s.%s", path, q->key);
       coning_errf(err, CONING_EINPUT,
-                  "%s: %s: missing required parameter (expected %s in %s)", at,
-                  full, q->doc,
+                  "%s: %s: missing required %s (expected %s in %s)", at, full,
+                  field ? "field" : "parameter", q->doc,
                   strcmp(q->unit, "1") ? q->unit : "dimensionless");
       return placed(err->code, err, d, map, full, q->doc);
     }
   }
   return CONING_OK;
+}
+
+int coning_deck_bind(const coning_deck *d, const coning_node *map,
+                     const char *path, const coning_param *tab, size_t n,
+                     int section, const coning_units *u, void *dst,
+                     coning_err *err)
+{
+  return bind_map(d, map, path, tab, n, section, NULL, u, dst, err);
 }

@@ -29,6 +29,8 @@ void coning_params_defaults(const coning_param *tab, size_t n, void *dst)
       *(int *)(base + q->offset) = isnan(q->def) ? 0 : (int)q->def;
       break;
     case CONING_VEC:
+    case CONING_RECORD:
+    case CONING_RECORDS: /* no records: each bound one gets its defaults */
       *(size_t *)(base + q->count_offset) = 0;
       break;
     case CONING_STR:
@@ -36,6 +38,29 @@ void coning_params_defaults(const coning_param *tab, size_t n, void *dst)
       break;
     }
   }
+}
+
+const coning_record_kind *coning_record_kind_find(const coning_param *q,
+                                                  const char *name)
+{
+  for (size_t k = 0; k < q->nkinds; k++)
+    if (q->kinds[k].name && !strcmp(q->kinds[k].name, name))
+      return &q->kinds[k];
+  return NULL;
+}
+
+const coning_record_kind *coning_record_kind_of(const coning_param *q,
+                                                const void *r)
+{
+  const int k = *(const int *)((const char *)r + q->kind_offset);
+  return k >= 0 && (size_t)k < q->nkinds ? &q->kinds[k] : NULL;
+}
+
+const void *coning_record_at(const coning_param *q, const void *base, size_t i)
+{
+  const char *b = base;
+  if (i >= *(const size_t *)(b + q->count_offset)) return NULL;
+  return b + q->offset + i * q->rec_size;
 }
 
 /* ---- the case's store of immutable data ---------------------------------- */

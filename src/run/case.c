@@ -247,6 +247,27 @@ static void add_params(cJSON *obj, const coning_param *tab, size_t n,
         cJSON_AddItemToArray(a, num(((const double *)(b + q->offset))[j]));
       break;
     }
+    case CONING_RECORD:
+    case CONING_RECORDS: {
+      /* a list of objects (a RECORD: one object, or null if not given),
+       * each with its kind under the tag and its fields in SI */
+      const size_t cnt = *(const size_t *)(b + q->count_offset);
+      cJSON *a = q->type == CONING_RECORDS ? cJSON_AddArrayToObject(obj, q->key)
+                                           : NULL;
+      if (q->type == CONING_RECORD && !cnt) cJSON_AddNullToObject(obj, q->key);
+      for (size_t j = 0; j < cnt; j++) {
+        const void *r = coning_record_at(q, base, j);
+        const coning_record_kind *k = coning_record_kind_of(q, r);
+        cJSON *o = cJSON_CreateObject();
+        if (q->tag && k && k->name) cJSON_AddStringToObject(o, q->tag, k->name);
+        if (k) add_params(o, k->fields, k->nfields, CONING_SEC_FIELD, r);
+        if (a)
+          cJSON_AddItemToArray(a, o);
+        else
+          cJSON_AddItemToObject(obj, q->key, o);
+      }
+      break;
+    }
     }
   }
 }

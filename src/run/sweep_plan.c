@@ -153,6 +153,8 @@ static int path_param(const coning_deck *d, const coning_node *at,
     return CONING_OK;
   }
   const coning_param *q = coning_param_find(tab, n, sec, key);
+  if (!q && strpbrk(key, ".[")) /* a field of a record: rotors[0].C */
+    q = coning_deck_param_at(d, path, tab, n, sec);
   if (q) {
     *out = q;
     return CONING_OK;
