@@ -221,6 +221,16 @@ struct coning_model {
   /* Cone angle (rad) beyond which the model's equations do not hold (small-
    * angle linearisations); `simulate` stops there. 0: no limit. */
   double cone_valid_max;
+
+  /* A configurable model's columns (per-element outputs whose name, unit
+   * and meaning depend on the parameters: a damper's coordinate is a
+   * displacement, an angle or a rate), or NULL when the rows of `outputs`
+   * hold for every case. outputs_for fills rows[0 .. noutputs) for the
+   * derived parameters p (strings static or inside p); plots_for writes
+   * at most n - 1 output indices and a -1 (NULL: plot_outputs). Writers
+   * get both through coning_model_outputs and coning_model_plots. */
+  void (*outputs_for)(const void *p, coning_quantity *rows);
+  void (*plots_for)(const void *p, int *plots, size_t n);
 };
 
 /* A workspace of m for derived parameters p, for evaluating rhs, jac or
@@ -234,6 +244,17 @@ void coning_model_ws_reset(const coning_model *m, const void *p, void *ws,
 /* m->derive(p, ctx) with ctx = {NULL, NULL}: for models that read no
  * files, and for re-deriving a copy whose file data are already loaded. */
 int coning_model_derive(const coning_model *m, void *p, coning_err *err);
+
+/* The output rows of m for the derived parameters p: m->outputs, or buf
+ * (noutputs rows) filled by m->outputs_for. */
+const coning_quantity *coning_model_outputs(const coning_model *m,
+                                            const void *p,
+                                            coning_quantity *buf);
+/* The outputs to plot for p into buf (at most n - 1 and a -1): the
+ * model's plots_for, else plot_outputs, else the first four. Returns the
+ * count. */
+size_t coning_model_plots(const coning_model *m, const void *p, int *buf,
+                          size_t n);
 
 /* The registry (src/models/registry.c holds the only list). */
 const coning_model *const *coning_models(void); /* NULL-terminated */

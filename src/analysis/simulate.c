@@ -62,8 +62,9 @@ typedef struct {
   double *first, *last, *mx, *mn;
   size_t nsamp;
   int wrote_error;
-  double cone_limit; /* rad, 0: none */
-  void *ws;          /* the integrator's model workspace */
+  double cone_limit;           /* rad, 0: none */
+  void *ws;                    /* the integrator's model workspace */
+  const coning_quantity *outs; /* the output rows for this case */
 } sim_ctx;
 
 static int sample(double t, const double y[], size_t dim, void *vc)
@@ -75,7 +76,7 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   x->row[0] = t;
   for (size_t i = 0; i < x->nout; i++) {
     double v = x->out[i];
-    x->row[1 + i] = v * m->outputs[i].scale;
+    x->row[1 + i] = v * x->outs[i].scale;
     if (x->nsamp == 0) x->first[i] = v, x->mx[i] = v, x->mn[i] = v;
     if (v > x->mx[i]) x->mx[i] = v;
     if (v < x->mn[i]) x->mn[i] = v;
@@ -142,10 +143,10 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   char labels[8][96];
   for (size_t j = 0; j < x->npl && j < CONING_PLOT_MAX_PANELS; j++) {
     coning_panel *p = &fig.panel[fig.npanels++];
-    label_of(&m->outputs[x->pl[j]], labels[j], sizeof labels[j]);
+    label_of(&x->outs[x->pl[j]], labels[j], sizeof labels[j]);
     p->xlabel = "t (s)";
     p->ylabel = labels[j];
-    p->title = m->outputs[x->pl[j]].doc;
+    p->title = x->outs[x->pl[j]].doc;
     p->series[0] = (coning_series){cols, cols + (1 + j) * pn, pn, NULL, 0};
     p->nseries = 1;
   }
@@ -158,7 +159,7 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
 {
   const coning_model *m = x->c->model;
   size_t nc = coning_rate_ncycles(x->rate), win = (size_t)x->s->rate_window;
-  const double scale = m->outputs[m->cone_output].scale;
+  const double scale = x->outs[m->cone_output].scale;
   double period = coning_rate_period(x->rate);
   coning_summary_result(job->summary, "nutation_period", period, "s",
                         "mean period of the nutation phase signal");
@@ -181,9 +182,9 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
   coning_summary_result(job->summary, "time_constant_end", 1.0 / fabs(r1), "s",
                         "1/|rate| at the end");
   coning_summary_result(job->summary, "cone_cycle_mean_start", c0 * scale,
-                        m->outputs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp, NULL);
   coning_summary_result(job->summary, "cone_cycle_mean_end", c1 * scale,
-                        m->outputs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp, NULL);
   if (!job->out) return CONING_OK;
 
   /* the local rate history: centred windows */
@@ -192,7 +193,7 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
   if (!tt) return coning_errf(err, CONING_ENOMEM, "out of memory");
   double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr;
   static const char *const names[] = {"t", "cone", "rate", "time_constant"};
-  const char *units[] = {"s", m->outputs[m->cone_output].disp, "1/s", "min"};
+  const char *units[] = {"s", x->outs[m->cone_output].disp, "1/s", "min"};
   coning_csv *csv;
   int rc =
       coning_csv_open(job->out, "coning_rate.csv", 4, names, units, &csv, err);
@@ -259,6 +260,13 @@ static int sim_run(coning_job *job, coning_err *err)
   x.last = x.first + m->noutputs + 1, x.mx = x.last + m->noutputs + 1;
   x.mn = x.mx + m->noutputs + 1;
   double *y0 = x.mn + m->noutputs + 1, *y1 = y0 + dim;
+  coning_quantity *rows =
+      m->outputs_for ? calloc(m->noutputs, sizeof *rows) : NULL;
+  if (m->outputs_for && !rows) {
+    rc = coning_errf(err, CONING_ENOMEM, "out of memory");
+    goto out;
+  }
+  x.outs = coning_model_outputs(m, c->p, rows);
   if ((rc = m->init(c->p, y0, err))) goto out;
   if (!(w = coning_integ_alloc(m, c->p, &o, err))) {
     rc = err->code;
@@ -276,20 +284,18 @@ static int sim_run(coning_job *job, coning_err *err)
     if (nc > 128) nc = 128;
     names[0] = "t", units[0] = "s";
     for (size_t i = 0; i + 1 < nc; i++) {
-      names[1 + i] = m->outputs[i].name;
-      units[1 + i] = m->outputs[i].disp && *m->outputs[i].disp
-                         ? m->outputs[i].disp
-                         : m->outputs[i].unit;
+      names[1 + i] = x.outs[i].name;
+      units[1 + i] =
+          x.outs[i].disp && *x.outs[i].disp ? x.outs[i].disp : x.outs[i].unit;
     }
     if ((rc = coning_csv_open(job->out, "timeseries.csv", nc, names, units,
                               &x.csv, err)))
       goto out;
     if (s->plots) {
-      const int *pl = m->plot_outputs;
-      static const int first4[] = {0, 1, 2, 3, -1};
-      if (!pl) pl = first4;
+      int pl[7];
+      coning_model_plots(m, c->p, pl, 7);
       for (size_t j = 0; pl[j] >= 0 && j < 6; j++)
-        if ((size_t)pl[j] < m->noutputs) x.pl[x.npl++] = pl[j];
+        x.pl[x.npl++] = pl[j];
       if (!(x.ph = coning_history_alloc(1 + x.npl, PLOT_CAP, 0))) {
         rc = coning_errf(err, CONING_ENOMEM, "out of memory");
         goto out;
@@ -317,7 +323,7 @@ static int sim_run(coning_job *job, coning_err *err)
   cJSON_AddNumberToObject(js, "t_reached_s", st.t);
   cJSON_AddNumberToObject(js, "wall_s", st.wall_s);
   for (size_t i = 0; i < m->noutputs && x.nsamp; i++) {
-    const coning_quantity *q = &m->outputs[i];
+    const coning_quantity *q = &x.outs[i];
     const char *u = q->disp && *q->disp ? q->disp : q->unit;
     char nm[128];
     snprintf(nm, sizeof nm, "%s_final", q->name);
@@ -343,6 +349,7 @@ out:
   coning_integ_free(w);
   coning_rate_free(x.rate);
   coning_history_free(x.ph);
+  free(rows);
   free(buf);
   return rc;
 }

@@ -108,6 +108,38 @@ int coning_store_add(coning_store *s, void *obj, void (*free_fn)(void *),
   return CONING_OK;
 }
 
+const coning_quantity *coning_model_outputs(const coning_model *m,
+                                            const void *p, coning_quantity *buf)
+{
+  if (!m->outputs_for || !buf) return m->outputs;
+  memcpy(buf, m->outputs, m->noutputs * sizeof *buf);
+  m->outputs_for(p, buf);
+  return buf;
+}
+
+size_t coning_model_plots(const coning_model *m, const void *p, int *buf,
+                          size_t n)
+{
+  static const int first4[] = {0, 1, 2, 3, -1};
+  size_t k = 0;
+  if (n == 0) return 0;
+  if (m->plots_for) {
+    for (size_t i = 0; i < n; i++)
+      buf[i] = -1;
+    m->plots_for(p, buf, n);
+    buf[n - 1] = -1;
+    while (buf[k] >= 0 && (size_t)buf[k] < m->noutputs)
+      k++;
+    buf[k] = -1;
+    return k;
+  }
+  const int *pl = m->plot_outputs ? m->plot_outputs : first4;
+  for (; pl[k] >= 0 && k + 1 < n; k++)
+    buf[k] = pl[k];
+  buf[k] = -1;
+  return k;
+}
+
 /* ---- workspaces outside an integrator ------------------------------------ */
 
 int coning_model_ws_alloc(const coning_model *m, const void *p, void **ws,

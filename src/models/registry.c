@@ -28,6 +28,8 @@ extern const coning_model coning_model_coning_moments;
 extern const coning_model coning_model_precession_damper;
 extern const coning_model coning_model_jet_damping;
 extern const coning_model coning_model_pam_slag;
+/* any vehicle: Kane's equations (docs/spinner.md) */
+extern const coning_model coning_model_spinner;
 
 static const coning_model *const models[] = {
     &coning_model_gyrostat,
@@ -48,6 +50,7 @@ static const coning_model *const models[] = {
     &coning_model_precession_damper,
     &coning_model_jet_damping,
     &coning_model_pam_slag,
+    &coning_model_spinner,
     NULL};
 
 const coning_model *const *coning_models(void)
