@@ -462,8 +462,8 @@ static void test_records(void)
        "rec.yaml:2:42: parameters.rotors[0].motor.torq: unknown key (did you "
        "mean \"torque\"?)"},
       {"parameters:\n  rotors: [{C: 1, motor: {law: none, torque: 2}}]\n",
-       "rec.yaml:2:38: parameters.rotors[0].motor.torque: unknown key (valid "
-       "keys: see `coning models`)"},
+       "rec.yaml:2:38: parameters.rotors[0].motor.torque: unknown key "
+       "(valid: law)"},
   };
   for (size_t i = 0; i < CONING_COUNT(bad); i++) {
     CHECK(bind_text(bad[i].text, &r, u, NULL, &err) == CONING_EINPUT &&

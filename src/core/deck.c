@@ -1050,14 +1050,22 @@ static int bind_map(const coning_deck *d, const coning_node *map,
       coning_node_where(d, map->keys[i], at, sizeof at);
       char full[300];
       snprintf(full, sizeof full, "%s.%s", path, key);
-      if (near)
+      if (near) {
         coning_errf(err, CONING_EINPUT,
                     "%s: %s: unknown key (did you mean \"%s\"?)", at, full,
                     near);
-      else
+      } else if (field) { /* a record's few fields: list them */
+        char list[400] = "";
+        for (size_t j = 0; names[j] && strlen(list) + 40 < sizeof list; j++)
+          snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s",
+                   j ? ", " : "", names[j]);
+        coning_errf(err, CONING_EINPUT, "%s: %s: unknown key (valid: %s)", at,
+                    full, list[0] ? list : "none");
+      } else {
         coning_errf(err, CONING_EINPUT,
                     "%s: %s: unknown key (valid keys: see `coning models`)", at,
                     full);
+      }
       return placed(err->code, err, d, map->keys[i], full,
                     "a key of the table");
     }

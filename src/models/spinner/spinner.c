@@ -320,9 +320,9 @@ static int find_carrier(const P *p, const char *on, const char *key, int *c,
              i ? ", " : "", names[i]);
   const char *near = coning_nearest(on, names);
   return coning_errk(err, CONING_EINPUT, key,
-                     "no rotor named \"%s\"%s%s%s (expected one of: %s)", on,
-                     near ? " (did you mean \"" : "", near ? near : "",
-                     near ? "\"?)" : "", list);
+                     "no rotor named \"%s\" (expected one of %s%s%s%s)", on,
+                     list, near ? "; did you mean \"" : "", near ? near : "",
+                     near ? "\"?" : "");
 }
 
 static int ascending(const char *key, const double *t, size_t n,
