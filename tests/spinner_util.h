@@ -28,7 +28,7 @@ TUNUSED static size_t sp_eigs(const coning_model *m, const void *p,
                               const double *y0, double *re, double *im)
 {
   const coning_spinner_params *sp = p;
-  const size_t dim = m->dim(p);
+  const size_t dim = coning_model_dim(m, p);
   size_t idx[256];
   const size_t n = sp_reduced(sp, idx);
   void *ws = NULL;
@@ -96,7 +96,7 @@ TUNUSED static double sp_mode_near(const double *re, const double *im, size_t n,
 /* The initial state of a case. */
 TUNUSED static double *sp_y0(const tcase *t)
 {
-  const size_t dim = t->c.model->dim(t->c.p);
+  const size_t dim = coning_model_dim(t->c.model, t->c.p);
   double *y = calloc(dim, sizeof *y);
   coning_err err;
   t->c.model->init(t->c.p, y, &err);

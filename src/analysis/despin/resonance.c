@@ -69,14 +69,13 @@ static int res_check(const coning_case *c, coning_err *err)
 {
   const res_settings *s = c->s;
   if (strncmp(c->model->name, "despin_", 7) != 0)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: analysis: despin_resonance needs a despin_* "
-                       "model, got \"%s\"",
-                       coning_deck_file(c->deck), c->model->name);
+    return coning_errk(err, CONING_EINPUT, "model",
+                       "analysis resonance needs a despin_* model, got "
+                       "\"%s\"",
+                       c->model->name);
   if (!(s->mu_max > s->mu_min))
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: run.mu_max: %g must exceed run.mu_min = %g",
-                       coning_deck_file(c->deck), s->mu_max, s->mu_min);
+    return coning_errk(err, CONING_EINPUT, "run.mu_max",
+                       "%g must exceed run.mu_min = %g", s->mu_max, s->mu_min);
   return CONING_OK;
 }
 
@@ -106,10 +105,7 @@ static int write_line(coning_job *job, const coning_despin_params *p,
     double row[4] = {mO[i], wr[i], wd[i], wp[i]};
     rc = coning_csv_row(csv, row, err);
   }
-  if (!rc)
-    rc = coning_csv_commit(csv, err);
-  else
-    coning_csv_discard(csv);
+  rc = coning_csv_end(csv, rc, err);
   if (!rc && s->plots) {
     px[0] = -Om_r;
     py[0] = s->omega1_r;
@@ -164,10 +160,7 @@ static int write_fig4(coning_job *job, const coning_despin_params *p,
     double row[5] = {mu[i], yr[i], yg[i], y1[i], yh[i]};
     rc = coning_csv_row(csv, row, err);
   }
-  if (!rc)
-    rc = coning_csv_commit(csv, err);
-  else
-    coning_csv_discard(csv);
+  rc = coning_csv_end(csv, rc, err);
   /* shading: grid points inside the admissible region */
   size_t ns = 0;
   for (size_t i = 0; i < ng; i++)
