@@ -1221,6 +1221,7 @@ enum {
   O_QERR,
   O_TWIST,
   O_PDISS,
+  O_PDMP,
   O_EDISS,
   O_WMOT,
   O_WEXT,
@@ -1278,7 +1279,11 @@ static const coning_quantity outputs[] = {
     CONING_OUTPUT_DISP("theta_p", "rad", "deg", 180.0 / M_PI,
                        "platform angle about the first rotor axis since t = "
                        "0 (the despin loop's sensed angle)"),
-    CONING_OUTPUT("P_diss", "W", "dissipation rate of every element"),
+    CONING_OUTPUT("P_diss", "W",
+                  "dissipation rate of every element (bearing friction "
+                  "included)"),
+    CONING_OUTPUT("P_dampers", "W",
+                  "dissipation rate of the dampers and appendages"),
     CONING_OUTPUT("E_diss", "J", "energy dissipated since t = 0"),
     CONING_OUTPUT("W_motor", "J", "work of the motors since t = 0"),
     CONING_OUTPUT("W_ext", "J", "work of the external couples since t = 0"),
@@ -1357,20 +1362,39 @@ static void outputs_for(const void *vp, coning_quantity *rows)
 
 static void plots_for(const void *vp, int *pl, size_t n)
 {
+  /* the cone, the invariants as relative changes (a flat E or |H| at its
+   * full value shows nothing), the first dampers' states and their
+   * dissipation; a yo-yo's spin, angle, E and |H| (both change at the
+   * release, where the masses leave) */
   const P *p = vp;
-  size_t k = 0;
   int want[8];
   size_t nw = 0;
   want[nw++] = O_CONE;
-  if (p->has_yoyo) want[nw++] = O_W3;
-  want[nw++] = O_E;
-  want[nw++] = O_DH;
-  for (size_t j = 0; j < p->ndamp && j < 2; j++)
+  if (p->has_yoyo) {
+    want[nw++] = O_W3;
+    want[nw++] = O_YOPHI;
+    want[nw++] = O_E;
+    want[nw++] = O_H;
+  } else {
+    want[nw++] = O_DE;
+    want[nw++] = O_DH;
+  }
+  for (size_t j = 0; j < p->ndamp && j < 2 && nw < 6; j++)
     want[nw++] = O_DMP + (int)j;
-  if (p->has_yoyo) want[nw++] = O_YOPHI;
-  if (nw < 6 && p->ndamp) want[nw++] = O_PDISS;
-  if (nw < 6 && p->nrot) want[nw++] = O_ROT;
-  for (size_t j = 0; j < nw && k + 1 < n && k < 6; j++)
+  if (nw < 6 && (p->ndamp || p->napp)) want[nw++] = O_PDMP;
+  if (nw < 6 && p->napp) want[nw++] = O_ETA;
+  /* a pointing loop: its sensed angle; a driven rotor: its spin; else
+   * a transverse rate (a free rotor's spin hardly moves) */
+  int despin = 0, driven = 0;
+  for (size_t i = 0; i < p->nrot; i++) {
+    const int k = p->rotor[i].has_motor ? p->rotor[i].motor.kind : 0;
+    despin |= k == CONING_SPINNER_MOTOR_DESPIN;
+    driven |=
+        k != CONING_SPINNER_MOTOR_NONE && k != CONING_SPINNER_MOTOR_DESPIN;
+  }
+  if (nw < 6) want[nw++] = despin ? O_TWIST : driven ? O_ROT : O_W1;
+  size_t k = 0;
+  for (size_t j = 0; j < nw && k + 1 < n; j++)
     pl[k++] = want[j];
   pl[k] = -1;
 }
@@ -1405,6 +1429,7 @@ static void output(double t, const double y[], const void *vp, void *vw,
   o[O_QERR] = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2] + y[3] * y[3]) - 1;
   o[O_TWIST] = coning_spinner_twist(p, p->nrot ? p->rotor[0].a : p->e, y);
   o[O_PDISS] = inv.D;
+  o[O_PDMP] = inv.D - inv.Drot;
   const double *wk = y + p->i_work;
   o[O_EDISS] = wk[0], o[O_WMOT] = wk[1], o[O_WEXT] = wk[2];
   o[O_BAL] = E - (p->E0) + wk[0] - wk[1] - wk[2];
