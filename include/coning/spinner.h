@@ -16,12 +16,12 @@
  *   yoyo:       {mass, radius, length, t_release, release, ...}
  *   burn:       {t_start, t_end, mass_end, J_end, nozzle, ...}
  *
- * Generalised speeds u (equations.md section 3, in this order):
+ * Generalised speeds u (docs/spinner.md section 3, in this order):
  *   [ w (3) | Omega_i (rotors) | s (1-dof dampers: spring_mass x,
  *     pendulum and ball theta) | eta (appendage modes) | yo-yo (1) |
  *     f (ring and viscous-wheel relative rates) | slug w_s (3 each) ]
  * The first nM (all but the slugs') enter the mass matrix; the slugs'
- * rows are explicit (equations.md 5.6). Coordinates (one per speed in
+ * rows are explicit (docs/spinner.md 5.6). Coordinates (one per speed in
  * blocks 2-5, in the same order): rotor angles phi_i, damper coordinates,
  * modal coordinates eta, the yo-yo angle. The state y is
  *   [ q (4, scalar first, body to inertial) | coordinates (ncoord) |
@@ -82,7 +82,7 @@ enum {
   CONING_SPINNER_TORQUE_GG
 };
 
-/* Yo-yo phases (the last state slot; equations.md 8.1). */
+/* Yo-yo phases (the last state slot; docs/spinner.md, events). */
 enum {
   CONING_SPINNER_YOYO_HELD = 0,
   CONING_SPINNER_YOYO_UNWINDING,

@@ -3,7 +3,7 @@
  * the right-hand side solves (2.1) (spinner_dyn.c); events are the
  * tables' breakpoints, the burn's ends and the yo-yo's phases.
  *
- * The platform remainder (equations.md 5.1): the deck gives the vehicle's
+ * The platform remainder (docs/spinner.md 5.1): the deck gives the vehicle's
  * mass M and inertia J about O (its nominal mass centre) with every element
  * frozen in its nominal state; the platform is what is left,
  *   m_B = M - sum m_e,  r_B = -sum m_e r_e / m_B,
@@ -26,7 +26,7 @@
 typedef coning_spinner_params P;
 
 /* The small angle the unwinding starts from: its generalised mass
- * m R^2 phi^2 vanishes at 0 (equations.md 5.8); the start state is solved
+ * m R^2 phi^2 vanishes at 0 (docs/spinner.md 5.8); the start state is solved
  * from |H| and T, so nothing is lost by starting here. */
 #define YOYO_PHI0 1e-4
 
@@ -477,7 +477,7 @@ static int derive_dampers(P *p, size_t *nd1, size_t *nring, size_t *nslug,
       sp_cross(d->n, d->e0, d->e1);
       if (d->kind == CONING_SPINNER_PENDULUM && d->rod) {
         /* a uniform rod about its hinge: the point mass with its first
-         * and second moments (equations.md 5.4) */
+         * and second moments (docs/spinner.md 5.4) */
         d->m_eff = 0.75 * d->mass;
         d->l_eff = 2.0 * d->length / 3.0;
       }
@@ -577,7 +577,7 @@ static int derive_apps(P *p, const coning_derive_ctx *ctx, size_t *nmodes,
           "%s is not a chain (sub-bodies on one ray from Q, in order): its "
           "centrifugal stiffening cannot be formed, and on a spinning rotor "
           "the linear displacement field alone softens it falsely "
-          "(equations.md 5.7); put it on the platform or give a chain",
+          "(docs/spinner.md 5.7); put it on the platform or give a chain",
           ad->source);
     ap->nmodes = ad->nmodes;
     snprintf(key, sizeof key, "parameters.appendages[%zu].eta0", a);
@@ -1004,7 +1004,7 @@ static int rhs(double t, const double y[], double f[], const void *vp, void *vw)
   return GSL_SUCCESS;
 }
 
-/* ---- events: tables, the burn, the yo-yo (equations.md 8) ------------------
+/* ---- events: tables, the burn, the yo-yo (docs/spinner.md 8) ------------------
  */
 static double after(double te, double t, double tie, double best)
 {

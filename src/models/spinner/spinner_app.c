@@ -1,6 +1,6 @@
 /* spinner_app.c -- an appendage's modal data (coning-appendage-1, forms 1
  * and 3) turned into the particle clusters of the nonlinear spinner
- * (equations.md 5.7). Each sub-body j (mass m_j, inertia J_j about its
+ * (docs/spinner.md 5.7). Each sub-body j (mass m_j, inertia J_j about its
  * reference point, position r_j from Q) becomes one particle if J_j = 0,
  * else six of mass m_j/6 at +-d_k e'_k on J_j's principal axes with
  * d_k = sqrt(3 S_k/m_j), S_k = (J_a + J_b - J_k)/2 the second moment along
@@ -19,7 +19,7 @@
  * the segment of sub-body i between the midpoints b_i = (x_i + x_{i+1})/2
  * (b_0: the first segment mirrored about x_1, not before Q): the midpoint
  * rule for half the integral of the squared slope from the root
- * (equations.md 5.7). Not a chain: D = 0 (no stiffening; refused on a
+ * (docs/spinner.md 5.7). Not a chain: D = 0 (no stiffening; refused on a
  * rotor by derive()). */
 #include <float.h>
 #include <math.h>

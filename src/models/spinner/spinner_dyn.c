@@ -1,6 +1,6 @@
 /* spinner_dyn.c -- the configurable spinner's equations of motion: Kane's
  * equations with the system mass centre fixed (docs/spinner.md, from the
- * theory note equations.md),
+ * theory note, /work/notes/spinner/equations.md),
  *
  *   M(x) u' = F(x, t) - R(x),                                        (2.1)
  *   M = sum_e [m_e V_e^T V_e + W_e^T I_e W_e] - P^T P / Mt,          (2.2)
@@ -16,7 +16,7 @@
  * evaluation by a Cholesky decomposition written here for the small dense
  * matrix (no BLAS, no allocation, no lock: GSL's gsl_linalg_cholesky on a
  * small view calls OpenBLAS, whose buffer lock showed in despin_exact's
- * profile, issue 15). Carrier kinematics: equations.md section 4, Eqs.
+ * profile, issue 15). Carrier kinematics: docs/spinner.md section 4, Eqs.
  * (4.1)-(4.4); elements: section 5; torques: section 7. */
 #include <float.h>
 #include <math.h>
@@ -57,7 +57,7 @@ static double interp(const double *t, const double *v, size_t n, double x)
   return v[lo] + s * (v[hi] - v[lo]);
 }
 
-/* ---- motor laws (equations.md section 6) ---------------------------------
+/* ---- motor laws (docs/spinner.md section 6) ---------------------------------
  */
 double coning_spinner_twist(const coning_spinner_params *p, const double a[3],
                             const double y[])
@@ -90,7 +90,7 @@ double coning_spinner_motor_torque(const coning_spinner_params *p, size_t i,
   case CONING_SPINNER_MOTOR_SPEED: {
     /* g = g0 + kp e + ki z + w, e = cmd - Omega, z' = e,
      * tau w' = -w + k_lag e (seed 000 Eq. 9b realised without Omega',
-     * equations.md Eq. 6.1) */
+     * docs/spinner.md, motor laws) */
     const double e = m->cmd_d - Om;
     return m->g0 + m->kp * e + m->ki * z[0] + (m->tau_lag > 0 ? z[1] : 0.0);
   }
@@ -301,7 +301,7 @@ static int carrier_W(const spinner_carrier *K, int *idx, double (*W)[3],
   return k;
 }
 
-/* The burn's platform at t (equations.md 8.2): mass, inertia about its own
+/* The burn's platform at t (docs/spinner.md 8.2): mass, inertia about its own
  * mass centre and their rates (zero outside [t_start, t_end]). */
 static void platform_at(const P *p, double t, double *mB, double IB[9],
                         double *dm, double dI[9])
@@ -345,7 +345,7 @@ int coning_spinner_assemble(const coning_spinner_params *p,
   double Cq[9];
   coning_spinner_qmat(y, Cq);
 
-  /* environment: gravity gradient of a circular orbit (equations.md 7),
+  /* environment: gravity gradient of a circular orbit (docs/spinner.md 7),
    * o = C^T Rot(n, wo t) o(0), G = wo^2 (3 o o^T - E) */
   for (size_t k = 0; k < p->ntorque; k++) {
     const coning_spinner_torque *tq = &p->torque[k];
@@ -494,7 +494,7 @@ int coning_spinner_assemble(const coning_spinner_params *p,
       own_col(K, et, d2, thd, Vc[n], a0);
       add_trans(&A, dm->m_eff, r, n + 1, idx, Vc, a0);
       /* a rolling ball's relative spin: kappa m R^2 th'^2 / 2 (an added
-       * relative inertia, equations.md 5.4 approximation) */
+       * relative inertia, docs/spinner.md 5.4, an approximation) */
       if (dm->kappa > 0)
         A.M[(size_t)dm->iu * nM + (size_t)dm->iu] +=
             dm->kappa * dm->m_eff * l * l;
@@ -702,7 +702,7 @@ int coning_spinner_assemble(const coning_spinner_params *p,
                 (pi0 * Grc[0] + pi1 * Grc[1] + pi2 * Grc[2]);
     }
   }
-  /* jet damping during the burn (seed 003 Eqs. 23-24, equations.md 8.2):
+  /* jet damping during the burn (seed 003 Eqs. 23-24, docs/spinner.md):
    * Mdot [|rn - rc|^2 E - (rn - rc)(rn - rc)^T] w + Mdot Rn^2 F (a.w) a */
   if (p->has_burn && dmB != 0.0) {
     const coning_spinner_burn *b = &p->burn;

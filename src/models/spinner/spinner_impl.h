@@ -6,7 +6,7 @@
 #include <math.h>
 #include "coning/spinner.h"
 
-/* Appendage data for the nonlinear element (equations.md 5.7), built once
+/* Appendage data for the nonlinear element (docs/spinner.md 5.7), built once
  * from a modal-data file and kept in the case's store (read-only). Each
  * sub-body j is a cluster of particles with its mass, mass centre and
  * inertia (one particle if J_j = 0, else six on its principal axes);

@@ -2,7 +2,7 @@
  * inertia), and the records of its rotors (with their motor laws),
  * dampers (six kinds), appendages, torques, the yo-yo and the burn. The
  * fields' meanings and sources: docs/spinner.md; equation numbers refer to
- * the derivation there (from equations.md). */
+ * the derivation there. */
 #include <math.h>
 #include "spinner_impl.h"
 #include "spinner_table.h"
@@ -16,7 +16,7 @@
 #define YO coning_spinner_yoyo
 #define BU coning_spinner_burn
 
-/* ---- motor laws (equations.md 6) ---- */
+/* ---- motor laws (docs/spinner.md 6) ---- */
 static const coning_param motor_constant[] = {
     CONING_FIELD_REAL(MO, g0, "torque", "N m", 0, -INFINITY, INFINITY, 0,
                       "motor torque g on the rotor about its axis"),
@@ -119,7 +119,7 @@ static const coning_param rotor_fields[] = {
 };
 static const coning_record_kind rotor_kinds[] = {
     {"rotor", rotor_fields, CONING_COUNT(rotor_fields),
-     "rigid rotor on a fixed bearing axis (equations.md 5.2)"},
+     "rigid rotor on a fixed bearing axis (docs/spinner.md 5.2)"},
 };
 
 /* ---- dampers (5.3-5.6); kinds share fields of one struct ---- */
@@ -282,7 +282,7 @@ static const coning_param app_fields[] = {
 static const coning_record_kind app_kinds[] = {
     {"appendage", app_fields, CONING_COUNT(app_fields),
      "flexible appendage: particle clusters of the modal data with "
-     "foreshortening (equations.md 5.7)"},
+     "foreshortening (docs/spinner.md 5.7)"},
 };
 
 /* ---- torques (7) ---- */
@@ -355,7 +355,7 @@ static const coning_param yoyo_fields[] = {
 static const coning_record_kind yoyo_kinds[] = {
     {"yoyo", yoyo_fields, CONING_COUNT(yoyo_fields),
      "yo-yo despin: two masses on cords unwinding from a cylinder "
-     "(equations.md 5.8, 8.1)"},
+     "(docs/spinner.md 5.8, events)"},
 };
 static const coning_param burn_fields[] = {
     CONING_FIELD_REAL(BU, t_start, "t_start", "s", NAN, 0, INFINITY, 0,
@@ -381,7 +381,7 @@ static const coning_param burn_fields[] = {
 static const coning_record_kind burn_kinds[] = {
     {"burn", burn_fields, CONING_COUNT(burn_fields),
      "linear change of the platform's mass and inertia, jet damping "
-     "(equations.md 8.2)"},
+     "(docs/spinner.md 8.2)"},
 };
 
 const coning_param coning_spinner_param_table[] = {
