@@ -294,6 +294,61 @@ static void test_gravity_gradient(void)
   tcase_close(&t);
 }
 
+/* A spinning axisymmetric satellite in a circular orbit, its axis on the
+ * orbit normal, under gravity gradient (Thomson 1962; Kane & Barba 1966;
+ * Hughes, spin stabilisation in orbit; references.md R5): small tilts obey
+ * p^4 + b p^2 + c = 0 in units of w_o, b = sigma^2 s^2 - 2 sigma s +
+ * 3 sigma - 1, c = (sigma s - 1)(sigma s + 3 sigma - 4), sigma = I_a/I_t,
+ * s = w3/w_o inertial. At sigma = 1.5, s = 0.5: c < 0, a real root
+ * p = 0.34153 (R5: 0.3415): the tilt grows at 0.34153 w_o. Fit of ln(cone)
+ * once the growing mode dominates (cone between 1e3 and 1e5 times its
+ * start: the oscillating modes' share has fallen below 1e-3), bar 1 %; at
+ * s = 2 (b, c, b^2 - 4c > 0) the tilt stays within a few times its start. */
+static void test_thomson(void)
+{
+  const double sg = 1.5, wo = 1e-3;
+  for (int stable = 0; stable < 2; stable++) {
+    const double sv = stable ? 2.0 : 0.5, x = sg * sv;
+    const double b = x * x - 2 * x + 3 * sg - 1, c = (x - 1) * (x + 3 * sg - 4);
+    const double p2 = 0.5 * (-b + sqrt(b * b - 4 * c));
+    char deck[1024];
+    snprintf(deck, sizeof deck,
+             "model: spinner\nparameters:\n  J11: 100\n  J22: 100\n  J33: "
+             "150\n  torques: [{type: gravity_gradient, orbit_rate: %g, "
+             "normal: [0, 0, 1], radial: [1, 0, 0]}]\ninitial: {w: [1e-12, 0, "
+             "%.17g]}\n",
+             wo, sv * wo);
+    const coning_integ_opts o = opts(1e-12, stable ? 30000 : 45000, 20);
+    tcase t;
+    tseries s;
+    if (run(deck, &o, &t, &s)) {
+      tcase_close(&t);
+      continue;
+    }
+    const size_t cc = tcol(t.c.model, "cone");
+    const double c0 = SP_AT(s, 1, cc);
+    double mx = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+    for (size_t i = 1; i < s.n; i++) {
+      const double cn = SP_AT(s, i, cc), tt = SP_AT(s, i, 0);
+      mx = fmax(mx, cn);
+      if (cn < 1e3 * c0 || cn > 1e5 * c0) continue;
+      sx += tt, sy += log(cn), sxx += tt * tt, sxy += tt * log(cn), n++;
+    }
+    if (stable) {
+      CHECK(p2 < 0 && mx < 10 * c0, "s = 2: tilt grew %.3g x (p^2 %g)", mx / c0,
+            p2);
+    } else {
+      const double fit = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+      CHECK_ABS(sqrt(p2), 0.3415, 5e-5); /* R5 prints 4 digits */
+      CHECK(n > 50 && fabs(fit / wo - sqrt(p2)) < 0.01 * sqrt(p2),
+            "s = 0.5: growth %.5f w_o, Thomson's quartic %.5f", fit / wo,
+            sqrt(p2));
+    }
+    free(s.v);
+    tcase_close(&t);
+  }
+}
+
 /* One damper of every kind on a single spinner (I_t = 100, I_s = 150 or
  * 60 kg m^2 with the damper frozen, 0.6 pi rad/s, a 3 deg cone): the
  * major-axis rule by simulation (R1) -- about the major axis the cone
@@ -532,6 +587,7 @@ int main(void)
   test_elliptic();
   test_dissipation();
   test_gravity_gradient();
+  test_thomson();
   test_speed_loop();
   test_wheel();
   test_flip();
