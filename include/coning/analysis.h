@@ -13,6 +13,7 @@
 #include "coning/deck.h"
 #include "coning/err.h"
 #include "coning/integrate.h"
+#include "coning/limits.h"
 #include "coning/model.h"
 #include "coning/output.h"
 #include "coning/sweep_map.h"
@@ -77,7 +78,35 @@ typedef struct {
   int nthreads; /* sweeps: 0 = all cores */
   int resume;   /* sweeps: continue a killed run */
   int mpi;      /* sweeps: split cases across MPI ranks */
+  /* May be NULL. Non-zero (set from another thread, e.g. on SIGINT): stop
+   * soon. Sweeps start no further case and return CONING_EINTR with what
+   * finished journaled; other analyses run on (the CLI ends them). */
+  const volatile int *cancel;
 } coning_job;
+
+/* ---- sizes checked before they are used (issue 16; coning/limits.h) ---- */
+/* Samples of a series over span at interval dt: floor(span / dt) + extra,
+ * into *n. CONING_EINPUT (message "file:line:col: key: ...", key the dotted
+ * deck path of dt, e.g. "run.dt_out", span_key that of span) unless span
+ * >= 0 and dt > 0 are finite and span / dt <= CONING_SAMPLES_MAX. c may be
+ * NULL (no deck place in the message). */
+int coning_sample_count(const coning_case *c, const char *key,
+                        const char *span_key, double span, double dt,
+                        size_t extra, size_t *n, coning_err *err);
+
+/* The checks every case with the shared run settings (CONING_RUN_PARAMS)
+ * gets after its deck is bound: run.t_end / run.dt_out samples at most
+ * CONING_SAMPLES_MAX; run.h_max resolvable at run.t_end (t + h_max > t)
+ * and at most CONING_INTEG_MAX_STEPS steps. Called by coning_case_setup. */
+int coning_case_check_run(const coning_case *c, coning_err *err);
+
+/* Bytes the case's main series will write (rows t_end / dt_out, or t_end /
+ * h_max when every step is written, times 1 + the model's outputs columns
+ * of at most 17 characters), or 0 if it has no such series; how (may be
+ * NULL) receives the reasoning for a message. A lower bound for analyses
+ * that write several series: the output limit is also enforced as files
+ * grow. */
+double coning_case_output_estimate(const coning_case *c, char *how, size_t len);
 
 struct coning_analysis {
   const char *name; /* "simulate" */

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "coning/history.h"
+#include "coning/limits.h"
 
 struct coning_history {
   size_t width, cap, n;
@@ -16,7 +17,9 @@ coning_history *coning_history_alloc(size_t width, size_t cap, double expected)
   coning_history *h = calloc(1, sizeof *h);
   if (!h) return NULL;
   h->width = width, h->cap = cap;
-  h->stride = expected > (double)cap ? (size_t)ceil(expected / (double)cap) : 1;
+  /* never 0 and never an overflowed size_t, whatever expected is (a
+   * typo of t_end = 3e18 s, issue 16) */
+  h->stride = coning_sample_stride(expected, cap);
   if (!(h->v = malloc(cap * width * sizeof *h->v))) {
     free(h);
     return NULL;

@@ -30,6 +30,10 @@ extern const coning_model coning_model_coning_moments;
 extern const coning_model coning_model_precession_damper;
 extern const coning_model coning_model_jet_damping;
 extern const coning_model coning_model_pam_slag;
+/* projectiles: McCoy, Modern Exterior Ballistics ch. 10 (linear with
+ * drag); ch. 9 (vector 6-DOF, non-rolling) */
+extern const coning_model coning_model_projectile_linear;
+extern const coning_model coning_model_projectile_6dof;
 /* any vehicle: Kane's equations (docs/spinner.md) */
 extern const coning_model coning_model_spinner;
 
@@ -43,7 +47,8 @@ static const coning_model *const models[] = {
     &coning_model_missile_linear,     &coning_model_missile_roll,
     &coning_model_missile_6dof,       &coning_model_coning_moments,
     &coning_model_precession_damper,  &coning_model_jet_damping,
-    &coning_model_pam_slag,           &coning_model_spinner,
+    &coning_model_pam_slag,           &coning_model_projectile_linear,
+    &coning_model_projectile_6dof,    &coning_model_spinner,
     NULL};
 
 const coning_model *const *coning_models(void)

@@ -24,6 +24,9 @@ extern const coning_analysis coning_analysis_coning_rates;
 extern const coning_analysis coning_analysis_pam_slag;
 extern const coning_analysis coning_analysis_missile_stability;
 extern const coning_analysis coning_analysis_roll_resonance;
+/* projectiles: McCoy, Modern Exterior Ballistics ch. 10; ch. 9-10 */
+extern const coning_analysis coning_analysis_projectile_stability;
+extern const coning_analysis coning_analysis_trajectory;
 
 static const coning_analysis *const analyses[] = {
     &coning_analysis_simulate,
@@ -42,6 +45,8 @@ static const coning_analysis *const analyses[] = {
     &coning_analysis_pam_slag,
     &coning_analysis_missile_stability,
     &coning_analysis_roll_resonance,
+    &coning_analysis_projectile_stability,
+    &coning_analysis_trajectory,
     NULL};
 
 const coning_analysis *const *coning_analyses(void)

@@ -20,6 +20,7 @@
 #include "coning/coning_sc.h"
 #include "coning/missile.h"
 #include "coning/plot.h"
+#include "coning/limits.h"
 
 typedef struct {
   coning_run_settings run;

@@ -17,6 +17,7 @@
 #include "coning/analysis.h"
 #include "coning/coning_sc.h"
 #include "coning/plot.h"
+#include "coning/limits.h"
 
 typedef struct {
   coning_run_settings run;
@@ -411,7 +412,10 @@ static int run(coning_job *job, coning_err *err)
   coning_run_settings_opts(&s->run, &rs.o);
   int rc = CONING_OK;
   formulas(&rs);
-  const size_t cap = (size_t)(s->run.t_end / s->run.dt_out) + 3;
+  size_t cap; /* checked: a huge t_end/dt_out overflowed size_t (issue 16) */
+  if (coning_sample_count(job->c, "run.dt_out", "run.t_end", s->run.t_end,
+                          s->run.dt_out, 3, &cap, err))
+    return err->code;
   if (!(rs.buf = malloc(9 * cap * sizeof *rs.buf)))
     return coning_errf(err, CONING_ENOMEM, "out of memory");
   for (int k = 0; k < 3; k++) {
