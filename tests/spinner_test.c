@@ -6,8 +6,9 @@
  * integral with gravity gradient (10.2); the major-axis rule by simulation
  * for every damper kind and the flip's end state (R1, R14); an
  * intermediate-axis spin held by a wheel above the critical momentum and
- * lost below it (R2); the speed loop's closed form; a workspace that is the
- * rhs's only scratch (no allocation). */
+ * lost below it, a flip well below (R2); the Iorillo/Likins criterion with
+ * dampers on the platform, the rotor or both (R4); the speed loop's closed
+ * form. */
 #include <gsl/gsl_sf_elljac.h>
 #include "check.h"
 #include "spinner_util.h"
@@ -462,14 +463,18 @@ static void test_flip(void)
  * spin: its largest cone, from |H| and T of the equilibrium (a closed
  * form, scanned below), is 33.335 deg -- not a tumble beyond 45 deg as the
  * theory note guessed, a 33 deg excursion that returns (bar 0.1 deg: the
- * start is 0.1 deg off the separatrix). */
+ * start is 0.1 deg off the separatrix). Well below, at h = 2 (growth
+ * sqrt(136/8400) = 0.127241802 1/s), the same closed form gives 119.566 deg:
+ * the spin axis turns over -- the flip -- and the simulation follows it
+ * (bar 0.1 deg). */
 static double separatrix_cone(double I1, double I2, double I3, double C,
                               double w0, double h)
 {
   /* absolute wheel momentum ha = C (w0 + Omega), I2' = I2 - C: |H|^2 =
    * I1^2 w1^2 + (I2' w2 + ha)^2 + I3^2 w3^2 and 2T = I1 w1^2 + I2' w2^2 +
    * I3 w3^2 (+ ha^2/C) as at (0, w0, 0); for each w2 these are linear in
-   * w1^2, w3^2; the cone is asin(|H_perp|/|H|) */
+   * w1^2, w3^2; the cone is atan2(|H_perp|, H_2) (beyond 90 deg: the spin
+   * axis turned over) */
   const double I2p = I2 - C, ha = C * w0 + h, H2 = pow(I2p * w0 + ha, 2),
                T2 = I2p * w0 * w0, det = I1 * I1 * I3 - I3 * I3 * I1;
   double best = 0;
@@ -479,7 +484,8 @@ static double separatrix_cone(double I1, double I2, double I3, double C,
     const double a = (r1 * I3 - I3 * I3 * r2) / det,
                  b = (I1 * I1 * r2 - I1 * r1) / det;
     if (a < -1e-15 || b < -1e-15) continue;
-    best = fmax(best, asin(sqrt(fmax(0, I1 * I1 * a + I3 * I3 * b) / H2)));
+    best = fmax(best,
+                atan2(sqrt(fmax(0, I1 * I1 * a + I3 * I3 * b)), I2p * w2 + ha));
   }
   return best;
 }
@@ -487,8 +493,9 @@ static double separatrix_cone(double I1, double I2, double I3, double C,
 static void test_wheel(void)
 {
   const double I1 = 120, I2 = 100, I3 = 70, w0 = 0.5, C = 0.5;
-  for (int above = 0; above < 2; above++) {
-    const double h = above ? 11.0 : 9.0, H = I2 * w0 + h;
+  for (int kase = 0; kase < 3; kase++) {
+    const int above = kase == 1;
+    const double h = kase == 0 ? 9.0 : kase == 1 ? 11.0 : 2.0, H = I2 * w0 + h;
     const double q = (H - I1 * w0) * (H - I3 * w0) / (I1 * I3);
     /* a 0.1 deg tilt of H about b1 in the body: H3 = -H sin(0.1 deg);
      * below critical w1 on the growing mode */
@@ -518,7 +525,7 @@ static void test_wheel(void)
             cmax * 180 / M_PI, th / ratio * 180 / M_PI);
     } else {
       const double rate = sqrt(-q);
-      CHECK_REL(rate, 0.053452248, 1e-8);
+      CHECK_REL(rate, h == 9 ? 0.053452248 : 0.127241802, 1e-8);
       /* least squares of ln(cone) on t over the linear phase, cone < 3 deg */
       double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
       for (size_t i = 0; i < s.n; i++) {
@@ -529,11 +536,14 @@ static void test_wheel(void)
       }
       const double fit = (n * sxy - sx * sy) / (n * sxx - sx * sx);
       CHECK(n > 100 && fabs(fit - rate) / rate < 0.01,
-            "h = 9: growth %.6g 1/s, closed form %.6g", fit, rate);
+            "h = %g: growth %.6g 1/s, closed form %.6g", h, fit, rate);
       const double sep = separatrix_cone(I1, I2, I3, C, w0, h);
-      CHECK_ABS(sep * 180 / M_PI, 33.335, 1e-3);
+      CHECK_ABS(sep * 180 / M_PI, h == 9 ? 33.335 : 119.566, 1e-3);
+      if (getenv("CONING_TEST_VERBOSE"))
+        printf("wheel h = %g: largest cone %.4f deg, separatrix %.4f deg\n", h,
+               cmax * 180 / M_PI, sep * 180 / M_PI);
       CHECK(fabs(cmax - sep) < 0.1 * M_PI / 180,
-            "h = 9: largest cone %.4f deg, separatrix %.4f deg",
+            "h = %g: largest cone %.4f deg, separatrix %.4f deg", h,
             cmax * 180 / M_PI, sep * 180 / M_PI);
     }
     free(s.v);
@@ -580,6 +590,89 @@ static void test_speed_loop(void)
   }
 }
 
+/* The Iorillo/Likins energy-sink criterion for a dual spinner (R4; Likins,
+ * J. Spacecraft Rockets 4 (1967) 1638; Hughes 1986; Kaplan 1976), the
+ * comparison the issue asks a damper on the *spinning* rotor for: body j
+ * (platform p, rotor r) sees the nutation at lambda_j = H/I_t - w_j
+ * (inertial axial rates), its dampers dissipate D_j = S_j w_t^2
+ * (coning_spinner_sink: the damper driven by the rigid nutation), and the
+ * cone goes as e^{-sigma t}, sigma = H sum_j (S_j/lambda_j)/I_t^2 (R4.2).
+ * A despun platform's damper always stabilises (lambda_p = H/I_t > 0); a
+ * damper on a prolate rotor (C < I_t: lambda_r < 0) destabilises, on an
+ * oblate one it stabilises. Vehicle: I_t = 100 kg m^2, platform axial 20,
+ * rotor C = 60 (prolate) or 130 (oblate), A = C/2 + 5, at 6 rad/s
+ * inertial; isotropic slugs (J =
+ * 0.1 kg m^2 = 1e-3 I_t, nu = 0.3 N m s ~ J |lambda|, near the slug's most
+ * dissipative tuning) so the damper's reaction is first order in 1e-3:
+ * the fitted ln(cone) slope over 60..1000 s (a 1 deg start; the slugs
+ * settle in J/nu = 0.3 s) against sigma within 1 % (the estimate's error
+ * is O(J/I_t) = 1e-3 times geometry factors of order one -- R4's grid:
+ * ratios 0.9999-1.0003 at 1e-5; measured here 0.9986-1.0009). */
+static void test_likins(void)
+{
+  static const struct {
+    double C, wp, Jp, Jr;
+    const char *what;
+  } cases[] = {
+      {60, 0, 0.1, 0, "prolate rotor, despun platform damper"},
+      {60, 0, 0, 0.1, "prolate rotor, rotor damper"},
+      {130, 0, 0, 0.1, "oblate rotor, rotor damper"},
+      {60, 0.5, 0.1, 0.1, "prolate rotor, both, platform at 0.5 rad/s"},
+  };
+  for (size_t k = 0; k < CONING_COUNT(cases); k++) {
+    const double C = cases[k].C, wp = cases[k].wp, Om = 6.0 - wp;
+    char dmp[256] = "", deck[1024];
+    if (cases[k].Jp > 0)
+      snprintf(dmp, sizeof dmp, "{type: slug, on: platform, J: %g, nu: 0.3}",
+               cases[k].Jp);
+    if (cases[k].Jr > 0)
+      snprintf(dmp + strlen(dmp), sizeof dmp - strlen(dmp),
+               "%s{type: slug, on: wheel, J: %g, nu: 0.3}", dmp[0] ? ", " : "",
+               cases[k].Jr);
+    /* 1 deg: w1 = tan(1 deg) H/I_t, H ~ (20 + C) wp + C Om */
+    const double H0 = (20 + C) * wp + C * Om;
+    snprintf(deck, sizeof deck,
+             "model: spinner\nparameters:\n  J11: 100\n  J22: 100\n  J33: %g\n"
+             "  rotors: [{name: wheel, axis: [0, 0, 1], C: %g, A: %g, spin: "
+             "%.17g}]\n  dampers: [%s]\ninitial: {w: [%.17g, 0, %g]}\n",
+             20 + C, C, C / 2 + 5, Om, dmp, tan(M_PI / 180) * H0 / 100, wp);
+    const coning_integ_opts o = opts(1e-10, 1000, 1);
+    tcase t;
+    tseries s;
+    if (run(deck, &o, &t, &s)) {
+      tcase_close(&t);
+      continue;
+    }
+    const coning_spinner_params *p = t.c.p;
+    double J[9];
+    coning_spinner_frozen_inertia(p, J);
+    const size_t cc = tcol(t.c.model, "cone"), cH = tcol(t.c.model, "H");
+    const double It = J[0], H = SP_AT(s, 0, cH);
+    double sum = 0;
+    for (size_t d = 0; d < p->ndamp; d++) {
+      const int on_rotor = p->damper[d].carrier >= 0;
+      const double w = on_rotor ? wp + Om : wp, lam = H / It - w;
+      sum += coning_spinner_sink(p, d, lam, w) / lam;
+    }
+    const double sigma = H * sum / (It * It);
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+    for (size_t i = 0; i < s.n; i++) {
+      const double x = SP_AT(s, i, 0), y = log(SP_AT(s, i, cc));
+      if (x < 60) continue;
+      sx += x, sy += y, sxx += x * x, sxy += x * y, n++;
+    }
+    const double fit = -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+    if (getenv("CONING_TEST_VERBOSE"))
+      printf("likins %-45s sigma %.6e fit %.6e ratio %.5f\n", cases[k].what,
+             sigma, fit, fit / sigma);
+    CHECK(fabs(fit / sigma - 1) < 0.01,
+          "%s: decay rate %.5g 1/s, energy sink (R4.2) %.5g", cases[k].what,
+          fit, sigma);
+    free(s.v);
+    tcase_close(&t);
+  }
+}
+
 int main(void)
 {
   coning_init();
@@ -591,6 +684,7 @@ int main(void)
   test_speed_loop();
   test_wheel();
   test_flip();
+  test_likins();
   test_major_axis();
   test_conservation();
   return check_report("spinner_test");
