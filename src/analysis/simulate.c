@@ -155,6 +155,29 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   return rc;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The time-constant panel's y range: the central 80 % of the windows with a
+ * margin of half their spread, at least 2 % of the median. A cone that
+ * saturates (a flip ending at 90 deg) sends the last windows' time
+ * constants to infinity, which would flatten the rest to a line at zero,
+ * and a steady rate spans a few 1e-3 of its value, which PLplot labels
+ * with repeated numbers; windows outside the range are clipped. tc is
+ * sorted in place (a copy). */
+static void tc_range(double *tc, size_t n, double *lo, double *hi)
+{
+  qsort(tc, n, sizeof *tc, cmp_double);
+  const double a = tc[n / 10], b = tc[n - 1 - n / 10], med = tc[n / 2];
+  const double pad = fmax(0.5 * (b - a), 0.02 * fabs(med));
+  *lo = fmax(tc[0], a - pad) - 0.02 * fabs(med);
+  *hi = fmin(tc[n - 1], b + pad) + 0.02 * fabs(med);
+  if (!(*hi > *lo)) *lo = med - 1, *hi = med + 1;
+}
+
 static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
 {
   const coning_model *m = x->c->model;
@@ -189,9 +212,9 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
 
   /* the local rate history: centred windows */
   size_t nr = nc - win + 1;
-  double *tt = malloc(4 * nr * sizeof *tt);
+  double *tt = malloc(5 * nr * sizeof *tt);
   if (!tt) return coning_errf(err, CONING_ENOMEM, "out of memory");
-  double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr;
+  double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr, *ts = tc + nr;
   static const char *const names[] = {"t", "cone", "rate", "time_constant"};
   const char *units[] = {"s", x->outs[m->cone_output].disp, "1/s", "min"};
   coning_csv *csv;
@@ -229,6 +252,8 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
                        .xlabel = "cone (deg)",
                        .ylabel = "time constant (min)",
                        .logx = 1};
+    memcpy(ts, tc, nr * sizeof *ts);
+    tc_range(ts, nr, &fig.panel[1].ymin, &fig.panel[1].ymax);
     fig.panel[1].series[0] = (coning_series){cc, tc, nr, NULL, 1};
     fig.panel[1].nseries = 1;
     rc = coning_plot_write(&fig, job->out, "coning_rate", err);

@@ -137,6 +137,23 @@ static int span_decades(const coning_panel *p, int y)
   return hi > lo && log10(hi / lo) >= 1.0;
 }
 
+/* How far left of the axis (in character heights) the y label goes:
+ * pllab's 5.0 unless the tick numbers are wider -- a linear axis over a
+ * narrow range far from zero ("-137.75") would write them under the label,
+ * hiding the sign. The widest number is estimated from the range and the
+ * decimals a sixth of it needs; PLplot writes small or large numbers with
+ * a common factor (short labels), so those keep 5.0. */
+static double ylabel_disp(double y0, double y1, int logy)
+{
+  const double amax = fmax(fabs(y0), fabs(y1)), step = (y1 - y0) / 6;
+  if (logy || !(step > 0) || amax < 0.1 || amax >= 1e5) return 5.0;
+  const int dec = step >= 1 ? 0 : (int)ceil(-log10(step));
+  char buf[64];
+  const int w = snprintf(buf, sizeof buf, "%.*f", dec > 6 ? 6 : dec, amax) +
+                (y0 < 0 ? 1 : 0);
+  return fmax(5.0, 0.9 * w + 1.5);
+}
+
 /* Panels are laid out by hand on one page (not plssub) so that a page
  * title can span the whole width. (c0, r0)-(c1, r1): the panel's cell in
  * normalised page coordinates. */
@@ -173,10 +190,19 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
   plsmaj(0, cs);
   plsmin(0, cs);
   plssym(0, 1.3 * cs);
+  /* a narrow range far from zero (a cone 1.0000 ... 1.0017 deg) needs more
+   * digits than PLplot's default, which would print repeated numbers */
+  const double yamax = fmax(fabs(y0), fabs(y1)), yspan = y1 - y0;
+  PLINT digmax, digits;
+  plgyax(&digmax, &digits);
+  const int narrow = !p->logy && yamax >= 0.1 && yamax < 1e5 && yspan > 0 &&
+                     yspan < 0.02 * yamax;
+  if (narrow) plsyax((PLINT)ceil(log10(6 * yamax / yspan)) + 2, 0);
   plbox(p->logx ? "bcnstl" : "bcnst", 0, 0, p->logy ? "bcnstvl" : "bcnstv", 0,
         0);
-  pllab(p->xlabel ? p->xlabel : "", p->ylabel ? p->ylabel : "",
-        p->title ? p->title : "");
+  if (narrow) plsyax(digmax, digits);
+  pllab(p->xlabel ? p->xlabel : "", "", p->title ? p->title : "");
+  if (p->ylabel) plmtex("l", ylabel_disp(y0, y1, p->logy), 0.5, 0.5, p->ylabel);
   for (size_t s = 0; s < p->nseries; s++) {
     const coning_series *se = &p->series[s];
     size_t m = 0;
