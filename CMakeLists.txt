@@ -110,6 +110,9 @@ foreach(src ${CONING_SH_TESTS})
            ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 300)
 endforeach()
+# the golden record runs every example deck (84 with the spinner's): ~2 min
+# on an idle 2-core machine, over 300 s when it shares a loaded one
+set_tests_properties(cli_golden_summaries PROPERTIES TIMEOUT 900)
 
 if(CONING_FUZZ)
   add_subdirectory(tests/fuzz)

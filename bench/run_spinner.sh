@@ -15,11 +15,11 @@ c=$("$B/spinner_bench" "$NC")
 s=$(cd bench && /usr/bin/python3 spinner_scipy.py "$NS")
 echo "$c"
 echo "$s"
-# wall min/median/max are fields 4, 6, 8 of both first lines
-echo "$c" | head -1 >/tmp/spinner_bench_c.$$
-echo "$s" | head -1 >/tmp/spinner_bench_s.$$
-awk 'NR == FNR { cmin = $4; cmed = $6; cmax = $8; next }
-     { printf "speed-up coning/scipy: min %.0fx median %.0fx max %.0fx\n",
-         $4 / cmin, $6 / cmed, $8 / cmax }' \
+# min/median/max are fields 4, 6, 8 of both sides' wall and cpu lines
+echo "$c" | grep -E '^coning (wall|cpu)' >/tmp/spinner_bench_c.$$
+echo "$s" | grep -E '^scipy +(wall|cpu)' >/tmp/spinner_bench_s.$$
+awk 'NR == FNR { cmin[FNR] = $4; cmed[FNR] = $6; cmax[FNR] = $8; next }
+     { printf "speed-up coning/scipy (%s): min %.0fx median %.0fx max %.0fx\n",
+         $2, $4 / cmin[FNR], $6 / cmed[FNR], $8 / cmax[FNR] }' \
   /tmp/spinner_bench_c.$$ /tmp/spinner_bench_s.$$
 rm -f /tmp/spinner_bench_c.$$ /tmp/spinner_bench_s.$$

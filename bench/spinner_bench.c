@@ -4,7 +4,9 @@
  * with every output sample computed into memory (the model's output
  * function, as `simulate` does before it formats CSV), repeated; prints the
  * wall time min/median/max, steps, RHS evaluations, and the final cone for
- * the agreement with bench/spinner_scipy.py (bench/run_spinner.sh).
+ * the agreement with bench/spinner_scipy.py (bench/run_spinner.sh); then
+ * the process CPU time min/median/max of the same runs (on a shared
+ * machine the wall time carries other users' load; the CPU time less so).
  *
  * Also, for the mass-matrix solve in every RHS: the model's own Cholesky
  * against GSL's gsl_linalg_cholesky_decomp1 + _solve on the same matrix
@@ -19,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include "coning/clock.h"
 #include "coning/coning.h"
 #include "coning/spinner.h"
@@ -77,6 +80,13 @@ static int keep(double t, const double y[], size_t dim, void *vs)
   return 0;
 }
 
+static double cpu_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static int cmp(const void *a, const void *b)
 {
   const double x = *(const double *)a, y = *(const double *)b;
@@ -115,18 +125,21 @@ int main(int argc, char **argv)
   sink s = {m, p, coning_integ_ws(w), NULL, 0, 0};
   s.cap = (size_t)(o.t_end / o.dt_out) + 8;
   s.out = malloc(s.cap * m->noutputs * sizeof *s.out);
-  double *t = malloc((size_t)runs * sizeof *t);
+  double *t = malloc((size_t)runs * sizeof *t),
+         *tc = malloc((size_t)runs * sizeof *tc);
   coning_integ_stats st;
   for (int r = 0; r < runs; r++) {
     s.n = 0;
-    const double t0 = coning_clock();
+    const double t0 = coning_clock(), c0 = cpu_now();
     if (coning_integ_run(w, y0, keep, &s, y1, &st, &err)) {
       fprintf(stderr, "%s\n", err.msg);
       return 1;
     }
     t[r] = coning_clock() - t0;
+    tc[r] = cpu_now() - c0;
   }
   qsort(t, (size_t)runs, sizeof *t, cmp);
+  qsort(tc, (size_t)runs, sizeof *tc, cmp);
   size_t icone = 0;
   for (size_t i = 0; i < m->noutputs; i++)
     if (!strcmp(m->outputs[i].name, "cone")) icone = i;
@@ -136,6 +149,8 @@ int main(int argc, char **argv)
          "samples %zu  cone_end %.9f deg  (%d runs, %s)\n",
          t[0], t[runs / 2], t[runs - 1], st.steps, st.nfev, s.n, cone_end, runs,
          o.method);
+  printf("coning cpu  min %.4f median %.4f max %.4f s\n", tc[0], tc[runs / 2],
+         tc[runs - 1]);
 
   /* the rhs alone: ns per evaluation, allocations and locks */
   void *ws = NULL;
@@ -187,7 +202,8 @@ int main(int argc, char **argv)
          "solutions agree to %.1e\n",
          n, 1e9 * tm / K, 1e9 * tg / K, ga / (unsigned long)K,
          gl / (unsigned long)K, dx);
-  free(A), free(bv), free(x), free(f), free(t), free(s.out), free(y0), free(y1);
+  free(A), free(bv), free(x), free(f), free(t), free(tc), free(s.out), free(y0),
+      free(y1);
   coning_model_ws_free(m, ws);
   coning_integ_free(w);
   coning_case_release(&c);

@@ -8,7 +8,8 @@ examples/spinner/dual_spin_dampers.yaml: seed 002's Table 1 dual spinner in
 SI, a spring-mass damper on the platform and a viscous ring on the rotor,
 1 h from a 0.9 deg cone, rtol 1e-10, atol 1e-12, the deck's 1-s output grid
 (DOP853's dense output). Prints wall time min/median/max over N runs, RHS
-evaluations and the final state's cone and |H| for the agreement check.
+evaluations and the final state's cone and |H| for the agreement check;
+then the process CPU time min/median/max of the same runs.
 Usage: spinner_scipy.py [runs] [t_end]"""
 import math, statistics, sys, time
 import numpy as np
@@ -51,18 +52,21 @@ def main():
     t_end = float(sys.argv[2]) if len(sys.argv) > 2 else 3600.0
     y0 = S.state(w=[0.02, 0, 0], Om=[2 * math.pi])
     c0, H0 = cone_H(y0)
-    times = []
+    times, cpu = [], []
     for _ in range(runs):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sol = solve_ivp(S.rhs, (0, t_end), y0, method='DOP853', rtol=1e-10,
                         atol=1e-12, t_eval=np.arange(0, t_end + 0.5, 1.0))
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     y1 = sol.y[:, -1]
     c1, H1 = cone_H(y1)
     print('scipy  wall min %.4f median %.4f max %.4f s  rhs %d  samples %d  '
           'cone0 %.9f cone_end %.9f deg  dH %.2e' %
           (min(times), statistics.median(times), max(times), sol.nfev, len(sol.t),
            c0, c1, (H1 - H0) / H0))
+    print('scipy  cpu  min %.4f median %.4f max %.4f s' %
+          (min(cpu), statistics.median(cpu), max(cpu)))
 
 if __name__ == '__main__':
     main()
