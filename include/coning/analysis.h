@@ -30,7 +30,7 @@ typedef struct {
 } coning_run_settings;
 
 #define CONING_RUN_METHODS                                                     \
-  "rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|bsimp|msbdf"
+  "rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|bsimp|msbdf|dop853"
 
 #define CONING_RUN_PARAMS(type, f)                                              \
   {"method",                                                                    \

@@ -174,11 +174,13 @@ int coning_case_setup(coning_case *c, const coning_deck *d,
 void coning_run_settings_opts(const coning_run_settings *s,
                               coning_integ_opts *o)
 {
-  static const char *const names[] = {"rk8pd",  "rkf45",   "rkck",   "rk4",
-                                      "rk2",    "msadams", "rk4imp", "rk2imp",
-                                      "rk1imp", "bsimp",   "msbdf"};
+  static const char *const names[] = {
+      "rk8pd", "rkf45",  "rkck",  "rk4",   "rk2",   "msadams",
+      "rk4imp", "rk2imp", "rk1imp", "bsimp", "msbdf", "dop853"};
+  enum { NNAMES = sizeof names / sizeof names[0] };
   coning_integ_opts_default(o);
-  o->method = s->method >= 0 && s->method < 11 ? names[s->method] : "rk8pd";
+  o->method =
+      s->method >= 0 && s->method < NNAMES ? names[s->method] : o->method;
   o->rtol = s->rtol;
   o->atol = s->atol;
   o->h0 = s->h0;

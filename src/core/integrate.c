@@ -11,6 +11,7 @@
  * where no cheap interpolant is accurate) step to each sample time
  * instead; cubic Hermite interpolation with f(t0), f(t1) remains as the
  * fallback for a sample inside a step. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,7 +19,11 @@
 #include <time.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
+#include "coning/dop853.h"
 #include "coning/integrate.h"
+
+/* dop853's tolerances are the deck's divided by this (see _alloc) */
+#define DOP853_TOL_SCALE 16.0
 
 struct coning_integ {
   const coning_model *m;
@@ -28,6 +33,7 @@ struct coning_integ {
   gsl_odeiv2_system sys;
   gsl_odeiv2_driver *drv;
   gsl_odeiv2_step *s_out; /* explicit methods: the sample stepper */
+  coning_dop853 *dp;      /* dop853: stepper with its own dense output */
   int explicit_rk;
   unsigned long nfev, njev;
   double *y, *y0, *ys, *yerr, *f0, *f1, *fd; /* scratch, dim each */
@@ -35,11 +41,12 @@ struct coning_integ {
 
 typedef struct {
   const char *name;
-  const gsl_odeiv2_step_type *const *type;
+  const gsl_odeiv2_step_type *const *type; /* NULL: dop853 (ours) */
   int stiff, explicit_rk;
 } method;
 
 static const method methods[] = {
+    {"dop853", NULL, 0, 1},
     {"rk8pd", &gsl_odeiv2_step_rk8pd, 0, 1},
     {"rkf45", &gsl_odeiv2_step_rkf45, 0, 1},
     {"rkck", &gsl_odeiv2_step_rkck, 0, 1},
@@ -74,7 +81,8 @@ int coning_integ_method_stiff(const char *name)
 
 const char *coning_integ_methods(void)
 {
-  return "rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|bsimp|msbdf";
+  return "dop853|rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|bsimp|"
+         "msbdf";
 }
 
 void coning_integ_opts_default(coning_integ_opts *o)
@@ -131,6 +139,7 @@ void coning_integ_free(coning_integ *w)
   if (!w) return;
   if (w->drv) gsl_odeiv2_driver_free(w->drv);
   if (w->s_out) gsl_odeiv2_step_free(w->s_out);
+  coning_dop853_free(w->dp);
   free(w->y);
   free(w);
 }
@@ -177,6 +186,28 @@ coning_integ *coning_integ_alloc(const coning_model *m, void *p,
   double span = o->t_end - o->t0;
   double h0 = o->h0 > 0 ? o->h0 : fmin(1e-3, 1e-6 * span);
   if (o->hmax > 0 && h0 > o->hmax) h0 = o->hmax;
+  if (!me->type) {
+    coning_dop853_opts dopts;
+    coning_dop853_opts_default(&dopts);
+    /* GSL's rk8pd control holds the embedded 7th-order solution's error
+     * below rtol/atol while the 8th-order one is kept, so a deck's
+     * tolerance bought more accuracy than DOP853's estimate (which is
+     * that of the 8th-order step) does. DOP853 runs at the deck's
+     * tolerances / DOP853_TOL_SCALE: measured on the gyrostat, despin,
+     * missile_6dof and flexible decks, its final states are then at least
+     * as accurate as rk8pd's at the deck's own rtol/atol, and the
+     * continuous extension's interpolation error stays below the deck's
+     * tolerance (bench/integ_bench --dense-check). Floored at 20 epsilon:
+     * tighter is round-off. */
+    dopts.rtol = fmax(o->rtol / DOP853_TOL_SCALE, 20 * DBL_EPSILON);
+    dopts.atol = o->atol / DOP853_TOL_SCALE;
+    dopts.hmax = o->hmax > 0 && isfinite(o->hmax) ? o->hmax : 0.0;
+    if (!(w->dp = coning_dop853_alloc(w->dim, &dopts, err))) {
+      coning_integ_free(w);
+      return NULL;
+    }
+    return w;
+  }
   w->drv = gsl_odeiv2_driver_alloc_standard_new(&w->sys, *me->type, h0, o->atol,
                                                 o->rtol, 1.0, 0.0);
   if (!w->drv) goto nomem;
@@ -237,6 +268,8 @@ static int sample_inside(coning_integ *w, double t0, const double *y0,
     memcpy(w->ys, y0, n * sizeof *y0);
     return GSL_SUCCESS;
   }
+  if (w->dp) /* the continuous extension of the step just taken */
+    return coning_dop853_dense(w->dp, rhs_wrap, w, ts, w->ys);
   if (w->explicit_rk) {
     memcpy(w->ys, y0, n * sizeof *y0);
     gsl_odeiv2_step_reset(w->s_out);
@@ -255,6 +288,35 @@ static int sample_inside(coning_integ *w, double t0, const double *y0,
   return GSL_SUCCESS;
 }
 
+/* Forget the stepper's history (a new run, or y changed by an event). */
+static void stepper_reset(coning_integ *w)
+{
+  if (w->dp)
+    coning_dop853_reset(w->dp);
+  else
+    gsl_odeiv2_driver_reset(w->drv);
+}
+
+/* One accepted step from (*t, y) towards target; *rejected counts the
+ * trial steps thrown away. On failure t and y are the last good step's. */
+static int step_once(coning_integ *w, double *t, double target, double *h,
+                     double *y, unsigned long *rejected)
+{
+  if (w->dp) {
+    unsigned long r0, r1;
+    coning_dop853_counts(w->dp, NULL, NULL, &r0);
+    int s = coning_dop853_apply(w->dp, rhs_wrap, w, t, target, h, y);
+    coning_dop853_counts(w->dp, NULL, NULL, &r1);
+    *rejected += r1 - r0;
+    return s;
+  }
+  gsl_odeiv2_driver *d = w->drv;
+  unsigned long fails0 = d->e->failed_steps;
+  int s = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &w->sys, t, target, h, y);
+  *rejected += d->e->failed_steps - fails0;
+  return s;
+}
+
 int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
                      void *ctx, double y_end[], coning_integ_stats *st,
                      coning_err *err)
@@ -265,13 +327,14 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
   const double wall0 = now_s();
   const coning_integ_opts *o = &w->o;
   const size_t n = w->dim;
-  gsl_odeiv2_driver *d = w->drv;
   double *y = w->y;
   memcpy(y, y0, n * sizeof *y);
   w->nfev = w->njev = 0;
-  gsl_odeiv2_driver_reset(d);
-  double t = o->t0,
-         h = o->h0 > 0 ? o->h0 : fmin(1e-3, 1e-6 * (o->t_end - o->t0));
+  stepper_reset(w);
+  /* dop853 picks its own first step (Hairer's algorithm) when h0 is 0 */
+  double t = o->t0, h = o->h0 > 0 ? o->h0
+                        : w->dp   ? 0.0
+                                  : fmin(1e-3, 1e-6 * (o->t_end - o->t0));
   if (o->hmax > 0 && h > o->hmax) h = o->hmax;
   const double hmin = o->hmin > 0 ? o->hmin : 0.0;
   int rc = CONING_OK;
@@ -300,10 +363,7 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
     const double t_prev = t;
     memcpy(w->y0, y, n * sizeof *y);
     if (o->hmax > 0 && h > o->hmax) h = o->hmax;
-    unsigned long fails0 = d->e->failed_steps;
-    int s =
-        gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &w->sys, &t, target, &h, y);
-    st->rejected += d->e->failed_steps - fails0;
+    int s = step_once(w, &t, target, &h, y, &st->rejected);
     if (s != GSL_SUCCESS) {
       /* the evolve object restores y and t on failure */
       const char *why = s == GSL_EBADFUNC  ? "the right-hand side is not finite"
@@ -345,7 +405,7 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
       if (w->m->apply_event && (rc = w->m->apply_event(w->p, t, y, err)))
         goto done;
       st->nevents++;
-      gsl_odeiv2_driver_reset(d);
+      stepper_reset(w);
       next_ev = w->m->next_event(w->p, t);
     }
   }

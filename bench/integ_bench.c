@@ -1,0 +1,267 @@
+/* bench/integ_bench.c -- one deck's integration, timed as a library user
+ * runs it: the deck's model, parameters, tolerances and output grid, every
+ * sample's state copied into memory (as scipy's solve_ivp returns sol.y),
+ * no files. The coning side of bench/run_speed.sh.
+ *
+ *   integ_bench DECK [--set key=value]... [--method M] [--reps N]
+ *               [--final] [--dense-check] [--dump FILE]
+ *
+ * Prints one line per mode (with samples, without samples) with steps,
+ * rejected steps, rhs evaluations per step and per sample, and the wall
+ * time min/median/max over the repetitions; --final prints the final
+ * state (%.17g) for accuracy comparisons; --dense-check measures, for
+ * method dop853, the interpolation error at every sample against one step
+ * of the method from the same step start to the sample time, in units of
+ * the local tolerance atol + rtol |y| (|y| the largest of the step's ends
+ * and the sample); --dump writes the samples (t, y rows of float64). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <gsl/gsl_errno.h>
+#include "coning/coning.h"
+#include "coning/dop853.h"
+
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+typedef struct {
+  double *buf; /* cap x (1 + dim) */
+  size_t n, cap, dim;
+} store;
+
+static int keep(double t, const double y[], size_t dim, void *vs)
+{
+  store *s = vs;
+  if (s->n == s->cap) return CONING_STOP; /* sized from the grid */
+  double *r = s->buf + s->n * (1 + dim);
+  r[0] = t;
+  memcpy(r + 1, y, dim * sizeof *y);
+  s->n++;
+  return 0;
+}
+
+static int cmp(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double setting(const coning_case *c, const char *key, double def)
+{
+  const coning_analysis *an = c->analysis;
+  const coning_param *q =
+      coning_param_find(an->settings, an->nsettings, CONING_SEC_SETTINGS, key);
+  if (!q) return def;
+  if (q->type == CONING_ENUM)
+    return *(const int *)((const char *)c->s + q->offset);
+  return *(const double *)((const char *)c->s + q->offset);
+}
+
+/* The model's rhs in GSL's signature, for the stepper used directly. */
+static int model_rhs(double t, const double y[], double f[], void *vc)
+{
+  const coning_case *c = vc;
+  return c->model->rhs(t, y, f, c->p);
+}
+
+/* |a - b| in units of the step's own error weights, atol + rtol max(|y0|,
+ * |y1|) over the step's ends (what the controller holds below 1), and the
+ * sample's value */
+static double wdiff(const double *a, const double *b, const double *y0,
+                    const double *y1, size_t n, double rtol, double atol)
+{
+  double w = 0;
+  for (size_t i = 0; i < n; i++) {
+    const double sc = fmax(fabs(b[i]), fmax(fabs(y0[i]), fabs(y1[i])));
+    w = fmax(w, fabs(a[i] - b[i]) / (atol + rtol * sc));
+  }
+  return w;
+}
+
+static int dense_check(const coning_case *c, const coning_integ_opts *o,
+                       const double *y0)
+{
+  const size_t n = c->model->dim(c->p);
+  coning_dop853_opts d;
+  coning_dop853_opts_default(&d);
+  d.rtol = o->rtol, d.atol = o->atol, d.hmax = o->hmax;
+  /* as coning_integ runs it (integrate.c: DOP853_TOL_SCALE) */
+  d.rtol = o->rtol / 16.0, d.atol = o->atol / 16.0;
+  coning_err err;
+  coning_dop853 *s = coning_dop853_alloc(n, &d, &err);
+  d.rtol = d.atol = 1e3, d.hmax = 0; /* one unchecked step */
+  coning_dop853 *q = coning_dop853_alloc(n, &d, &err);
+  double *y = malloc(4 * n * sizeof *y), *ys = y + n, *yd = ys + n,
+         *yq = yd + n;
+  memcpy(y, y0, n * sizeof *y);
+  double t = o->t0, h = o->h0, worst = 0, sum = 0;
+  size_t k = 1, ns = 0, over = 0;
+  int rc = 0;
+  while (t < o->t_end && !rc) {
+    const double t_start = t;
+    memcpy(ys, y, n * sizeof *y);
+    double target = o->t_end;
+    if (c->model->next_event)
+      target = fmin(target, c->model->next_event(c->p, t));
+    if ((rc = coning_dop853_apply(s, model_rhs, (void *)c, &t, target, &h, y)))
+      break;
+    for (; o->t0 + k * o->dt_out <= t; k++) {
+      const double ts = o->t0 + k * o->dt_out;
+      coning_dop853_dense(s, model_rhs, (void *)c, ts, yd);
+      double tq = t_start, hq = ts - t_start;
+      memcpy(yq, ys, n * sizeof *y);
+      coning_dop853_reset(q);
+      if (hq > 0)
+        coning_dop853_apply(q, model_rhs, (void *)c, &tq, ts, &hq, yq);
+      const double w = wdiff(yd, yq, ys, y, n, o->rtol, o->atol);
+      worst = fmax(worst, w), sum += w, ns++, over += w > 1.0;
+    }
+    if (c->model->next_event && t >= target && target < o->t_end) {
+      if (c->model->apply_event && c->model->apply_event(c->p, t, y, &err))
+        break;
+      coning_dop853_reset(s);
+    }
+  }
+  printf("dense-check %s: %zu samples: interpolation error worst %.3g x tol, "
+         "mean %.3g x tol, %zu samples above tol (rc %d)\n",
+         coning_deck_file(c->deck), ns, worst, ns ? sum / ns : 0.0, over, rc);
+  free(y);
+  coning_dop853_free(q);
+  coning_dop853_free(s);
+  return rc;
+}
+
+int main(int argc, char **argv)
+{
+  coning_init();
+  if (argc < 2) {
+    fprintf(stderr, "usage: integ_bench DECK [--set k=v]... [--method M] "
+                    "[--reps N] [--final] [--dense-check]\n");
+    return 64;
+  }
+  const char *deck = argv[1], *method = NULL;
+  int reps = 5, final = 0, dcheck = 0;
+  const char *dump = NULL;
+  coning_err err;
+  coning_deck *d = NULL;
+  coning_units *u = coning_units_alloc(&err);
+  if (!u || coning_deck_load(&d, deck, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
+  for (int i = 2; i < argc; i++) {
+    if (!strcmp(argv[i], "--set") && i + 1 < argc) {
+      if (coning_deck_set(d, argv[++i], &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        return 2;
+      }
+    } else if (!strcmp(argv[i], "--method") && i + 1 < argc) {
+      method = argv[++i];
+    } else if (!strcmp(argv[i], "--reps") && i + 1 < argc) {
+      reps = atoi(argv[++i]);
+    } else if (!strcmp(argv[i], "--final")) {
+      final = 1;
+    } else if (!strcmp(argv[i], "--dump") && i + 1 < argc) {
+      dump = argv[++i];
+    } else if (!strcmp(argv[i], "--dense-check")) {
+      dcheck = 1;
+    } else {
+      fprintf(stderr, "integ_bench: unknown argument %s\n", argv[i]);
+      return 64;
+    }
+  }
+  coning_case c;
+  if (coning_case_setup(&c, d, u, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
+  const coning_model *m = c.model;
+  coning_integ_opts o;
+  coning_integ_opts_default(&o);
+  static const char *const names[] = {"rk8pd",  "rkf45",   "rkck",   "rk4",
+                                      "rk2",    "msadams", "rk4imp", "rk2imp",
+                                      "rk1imp", "bsimp",   "msbdf",  "dop853"};
+  int mi = (int)setting(&c, "method", 0);
+  o.method = method ? method : names[mi >= 0 && mi < 12 ? mi : 0];
+  o.rtol = setting(&c, "rtol", o.rtol);
+  o.atol = setting(&c, "atol", o.atol);
+  o.h0 = setting(&c, "h0", 0);
+  o.hmax = setting(&c, "h_max", 0);
+  o.hmin = setting(&c, "h_min", 0);
+  o.t_end = setting(&c, "t_end", 0);
+  o.dt_out = setting(&c, "dt_out", 0);
+  const size_t dim = m->dim(c.p);
+  double *y0 = malloc(2 * dim * sizeof *y0), *y1 = y0 + dim;
+  if (m->init(c.p, y0, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
+  if (dcheck) return dense_check(&c, &o, y0) ? 3 : 0;
+  coning_integ *w = coning_integ_alloc(m, c.p, &o, &err);
+  if (!w) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
+  store s = {NULL, 0, 0, dim};
+  s.cap = o.dt_out > 0 ? (size_t)(o.t_end / o.dt_out) + 3 : 10000000;
+  s.buf = malloc(s.cap * (1 + dim) * sizeof *s.buf);
+  double *tw = malloc(2 * (size_t)reps * sizeof *tw);
+  if (!s.buf || !tw) return 4;
+  coning_integ_stats st[2];
+  /* interleaved: with samples, without, so that both see the same load */
+  for (int r = 0; r < reps; r++)
+    for (int mode = 0; mode < 2; mode++) {
+      s.n = 0;
+      double t0 = now_s();
+      int rc = coning_integ_run(w, y0, mode == 0 ? keep : NULL, &s, y1,
+                                &st[mode], &err);
+      tw[mode * reps + r] = now_s() - t0;
+      if (rc) {
+        fprintf(stderr, "%s\n", err.msg);
+        return 3;
+      }
+    }
+  const char *b = strrchr(deck, '/');
+  for (int mode = 0; mode < 2; mode++) {
+    double *v = tw + mode * reps;
+    qsort(v, (size_t)reps, sizeof *v, cmp);
+    printf("coning %-26s %-7s %s dim %zu steps %lu rejected %lu nfev %lu "
+           "samples %lu rhs/step %.2f rhs/sample %.2f wall min %.6f med %.6f "
+           "max %.6f\n",
+           b ? b + 1 : deck, o.method, mode ? "nosamples" : "samples  ", dim,
+           st[mode].steps, st[mode].rejected, st[mode].nfev, st[mode].nsamples,
+           (double)st[mode].nfev / (double)st[mode].steps,
+           st[mode].nsamples ? (double)st[mode].nfev / (double)st[mode].nsamples
+                             : 0.0,
+           v[0], v[reps / 2], v[reps - 1]);
+  }
+  printf("coning %-26s samples/nosamples (median) %.3f\n", b ? b + 1 : deck,
+         tw[reps / 2] / tw[reps + reps / 2]);
+  if (dump) { /* the last run's samples: rows of t, y (float64) */
+    s.n = 0;
+    coning_integ_run(w, y0, keep, &s, y1, NULL, &err);
+    FILE *f = fopen(dump, "wb");
+    if (!f || fwrite(s.buf, sizeof *s.buf * (1 + dim), s.n, f) != s.n) return 4;
+    fclose(f);
+  }
+  if (final) {
+    printf("final");
+    for (size_t i = 0; i < dim; i++)
+      printf(" %.17g", y1[i]);
+    printf("\n");
+  }
+  free(tw);
+  free(s.buf);
+  free(y0);
+  coning_integ_free(w);
+  coning_case_release(&c);
+  coning_deck_free(d);
+  coning_units_free(u);
+  return 0;
+}
