@@ -42,6 +42,9 @@ endif()
 file(GLOB CONING_LIB_SRC CONFIGURE_DEPENDS
      src/core/*.c src/models/*.c src/analysis/*.c)
 add_library(coning ${CONING_LIB_SRC})
+# The stepper's stage and interpolation loops over the state vector: -O3
+# vectorises them (measured: see src/core/dop853.c).
+set_source_files_properties(src/core/dop853.c PROPERTIES COMPILE_OPTIONS -O3)
 target_include_directories(coning PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>

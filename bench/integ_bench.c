@@ -5,6 +5,7 @@
  *
  *   integ_bench DECK [--set key=value]... [--method M] [--reps N]
  *               [--final] [--dense-check] [--dump FILE]
+ *               [--only samples|nosamples]
  *
  * Prints one line per mode (with samples, without samples) with steps,
  * rejected steps, rhs evaluations per step and per sample, and the wall
@@ -148,6 +149,7 @@ int main(int argc, char **argv)
   const char *deck = argv[1], *method = NULL;
   int reps = 5, final = 0, dcheck = 0;
   const char *dump = NULL;
+  int only = -1; /* --only samples|nosamples: one mode (for callgrind) */
   coning_err err;
   coning_deck *d = NULL;
   coning_units *u = coning_units_alloc(&err);
@@ -167,6 +169,8 @@ int main(int argc, char **argv)
       reps = atoi(argv[++i]);
     } else if (!strcmp(argv[i], "--final")) {
       final = 1;
+    } else if (!strcmp(argv[i], "--only") && i + 1 < argc) {
+      only = !strcmp(argv[++i], "nosamples");
     } else if (!strcmp(argv[i], "--dump") && i + 1 < argc) {
       dump = argv[++i];
     } else if (!strcmp(argv[i], "--dense-check")) {
@@ -217,6 +221,10 @@ int main(int argc, char **argv)
   /* interleaved: with samples, without, so that both see the same load */
   for (int r = 0; r < reps; r++)
     for (int mode = 0; mode < 2; mode++) {
+      if (only >= 0 && mode != only) {
+        st[mode] = st[only], tw[mode * reps + r] = 1;
+        continue;
+      }
       s.n = 0;
       double t0 = now_s();
       int rc = coning_integ_run(w, y0, mode == 0 ? keep : NULL, &s, y1,

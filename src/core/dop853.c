@@ -159,7 +159,7 @@ static const double a141 = 5.61675022830479523392909219681e-2,
                     a1614 = 2.9475147891527723389556272149e0,
                     a1615 = -9.15095847217987001081870187138e0;
 
-/* dense-output coefficients d_ij of r5..r8 (stages 1, 6..16) */
+/* dense-output coefficients d_mj of r5..r8 (m = 4..7; stages 1, 6..16) */
 static const double d41 = -0.84289382761090128651353491142e+01,
                     d46 = 0.56671495351937776962531783590e+00,
                     d47 = -0.30689499459498916912797304727e+01,
@@ -209,6 +209,17 @@ static const double d41 = -0.84289382761090128651353491142e+01,
                     d715 = -0.39177261675615439165231486172e+02,
                     d716 = -0.14972683625798562581422125276e+03;
 
+/* The loops over the state vector read the stage vectors and write another
+ * (never one they read): tell the compiler so, that it vectorises them
+ * without run-time alias checks. */
+#if defined(__clang__)
+#define IVDEP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define IVDEP _Pragma("GCC ivdep")
+#else
+#define IVDEP
+#endif
+
 struct coning_dop853 {
   size_t n;
   coning_dop853_opts o;
@@ -217,13 +228,12 @@ struct coning_dop853 {
   int have_f;    /* k[0] holds f(t, y) at the current point */
   int fsal;      /* k[12] holds f at the end of the last step: swap in */
   int reject;    /* the last trial was rejected */
-  int dense;     /* r[] hold the extension of the last step */
+  int dense;     /* k[13..15] hold the extension's stages of the last step */
   int stepped;   /* a step has been accepted since the reset */
   double t_old, t_new, h_old;
   unsigned long nfev, nacc, nrej;
   double *k[16]; /* stages 1..16 as k[0..15]; k[12] = f(t_new, y_new) */
   double *y0, *y1, *yt, *bk; /* step start, end, stage argument, sum b k */
-  double *r[8];              /* dense-output polynomial coefficients */
   double *mem;
 };
 
@@ -274,16 +284,14 @@ coning_dop853 *coning_dop853_alloc(size_t dim, const coning_dop853_opts *o,
   if (s->o.fac_min == 0) s->o.fac_min = 1.0 / 3.0;
   if (s->o.fac_max == 0) s->o.fac_max = 6.0;
   s->expo1 = 1.0 / 8.0 - 0.2 * s->o.beta;
-  if (!(s->mem = calloc(28 * n, sizeof(double)))) goto nomem;
+  if (!(s->mem = calloc(20 * n, sizeof(double)))) goto nomem;
   double *m = s->mem;
   for (int i = 0; i < 16; i++, m += n)
     s->k[i] = m;
   s->y0 = m, m += n;
   s->y1 = m, m += n;
   s->yt = m, m += n;
-  s->bk = m, m += n;
-  for (int i = 0; i < 8; i++, m += n)
-    s->r[i] = m;
+  s->bk = m;
   coning_dop853_reset(s);
   return s;
 nomem:
@@ -370,6 +378,7 @@ static int stages(coning_dop853 *s, coning_ode_fn f, void *ctx, double t,
   size_t i;
 #define STAGE(c, kout, expr)                                                   \
   do {                                                                         \
+    IVDEP                                                                      \
     for (i = 0; i < n; i++)                                                    \
       yt[i] = y[i] + h * (expr);                                               \
     st = f(t + (c)*h, yt, kout, ctx);                                          \
@@ -446,7 +455,7 @@ int coning_dop853_apply(coning_dop853 *s, coning_ode_fn f, void *ctx, double *t,
     double *tmp = s->k[0];
     s->k[0] = s->k[12], s->k[12] = tmp;
     s->fsal = 0;
-    if (!s->dense) s->stepped = 0; /* its stages are being overwritten */
+    s->stepped = 0; /* the last step's stages are being overwritten */
   }
   if (!s->have_f) {
     if ((st = f(*t, y, s->k[0], ctx))) {
@@ -509,7 +518,7 @@ int coning_dop853_apply(coning_dop853 *s, coning_ode_fn f, void *ctx, double *t,
   }
 }
 
-/* The 3 extra stages and r1..r8 of the last accepted step. */
+/* The 3 extra stages of the continuous extension of the last step. */
 static int prepare_dense(coning_dop853 *s, coning_ode_fn f, void *ctx)
 {
   const size_t n = s->n;
@@ -522,6 +531,7 @@ static int prepare_dense(coning_dop853 *s, coning_ode_fn f, void *ctx)
   size_t i;
 #define STAGE(c, kout, expr)                                                   \
   do {                                                                         \
+    IVDEP                                                                      \
     for (i = 0; i < n; i++)                                                    \
       yt[i] = y[i] + h * (expr);                                               \
     st = f(t + (c)*h, yt, kout, ctx);                                          \
@@ -538,34 +548,19 @@ static int prepare_dense(coning_dop853 *s, coning_ode_fn f, void *ctx)
         a161 * k1[i] + a166 * k6[i] + a167 * k7[i] + a168 * k8[i] +
             a169 * k9[i] + a1613 * k13[i] + a1614 * k14[i] + a1615 * k15[i]);
 #undef STAGE
-  double *const *r = s->r;
-  for (i = 0; i < n; i++) {
-    const double dy = s->y1[i] - y[i], bspl = h * k1[i] - dy;
-    r[0][i] = y[i];
-    r[1][i] = dy;
-    r[2][i] = bspl;
-    r[3][i] = dy - h * k13[i] - bspl;
-    r[4][i] =
-        h * (d41 * k1[i] + d46 * k6[i] + d47 * k7[i] + d48 * k8[i] +
-             d49 * k9[i] + d410 * k10[i] + d411 * k11[i] + d412 * k12[i] +
-             d413 * k13[i] + d414 * k14[i] + d415 * k15[i] + d416 * k16[i]);
-    r[5][i] =
-        h * (d51 * k1[i] + d56 * k6[i] + d57 * k7[i] + d58 * k8[i] +
-             d59 * k9[i] + d510 * k10[i] + d511 * k11[i] + d512 * k12[i] +
-             d513 * k13[i] + d514 * k14[i] + d515 * k15[i] + d516 * k16[i]);
-    r[6][i] =
-        h * (d61 * k1[i] + d66 * k6[i] + d67 * k7[i] + d68 * k8[i] +
-             d69 * k9[i] + d610 * k10[i] + d611 * k11[i] + d612 * k12[i] +
-             d613 * k13[i] + d614 * k14[i] + d615 * k15[i] + d616 * k16[i]);
-    r[7][i] =
-        h * (d71 * k1[i] + d76 * k6[i] + d77 * k7[i] + d78 * k8[i] +
-             d79 * k9[i] + d710 * k10[i] + d711 * k11[i] + d712 * k12[i] +
-             d713 * k13[i] + d714 * k14[i] + d715 * k15[i] + d716 * k16[i]);
-  }
   s->dense = 1;
   return GSL_SUCCESS;
 }
 
+/* Hairer's nested form, multiplied out (e_m the products of s = theta and
+ * s1 = 1 - s):
+ *   y(s) = y0 + e0 dy + e1 r3 + e2 r4 + e3 r5 + e4 r6 + e5 r7 + e6 r8,
+ *   e0..e6 = s, s s1, s^2 s1, s^2 s1^2, s^3 s1^2, s^3 s1^3, s^4 s1^3,
+ * with dy = y1 - y0, r3 = h k1 - dy, r4 = 2 dy - h (k1 + k13) and
+ * r5..r8 = h sum_j d_mj k_j. Collected per stage vector, a sample costs
+ * 13 multiply-adds per component and nothing is formed per step: cheaper
+ * than forming r5..r8 (48 per component) unless a step holds more than 8
+ * samples. */
 int coning_dop853_dense(coning_dop853 *s, coning_ode_fn f, void *ctx, double t,
                         double y[])
 {
@@ -582,12 +577,30 @@ int coning_dop853_dense(coning_dop853 *s, coning_ode_fn f, void *ctx, double t,
   }
   int st;
   if (!s->dense && (st = prepare_dense(s, f, ctx))) return st;
-  const double th = (t - s->t_old) / s->h_old, th1 = 1.0 - th;
-  double *const *r = s->r;
-  for (size_t i = 0; i < n; i++) {
-    const double p = r[4][i] + th * (r[5][i] + th1 * (r[6][i] + th * r[7][i]));
-    y[i] =
-        r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * p)));
-  }
+  const double h = s->h_old, th = (t - s->t_old) / h, th1 = 1.0 - th;
+  const double e1 = th * th1, e2 = th * e1, e3 = e2 * th1, e4 = e3 * th,
+               e5 = e4 * th1, e6 = e5 * th;
+  /* weights of the stage vectors k1, k6..k16, times h */
+  static const double D[4][12] = {
+      {d41, d46, d47, d48, d49, d410, d411, d412, d413, d414, d415, d416},
+      {d51, d56, d57, d58, d59, d510, d511, d512, d513, d514, d515, d516},
+      {d61, d66, d67, d68, d69, d610, d611, d612, d613, d614, d615, d616},
+      {d71, d76, d77, d78, d79, d710, d711, d712, d713, d714, d715, d716}};
+  double w[12];
+  for (int j = 0; j < 12; j++)
+    w[j] = h * (e3 * D[0][j] + e4 * D[1][j] + e5 * D[2][j] + e6 * D[3][j]);
+  w[0] += h * (e1 - e2); /* k1: from r3 and r4 */
+  w[8] -= h * e2;        /* k13: from r4 */
+  const double cd = th - e1 + 2 * e2;
+  double *const *k = s->k;
+  const double *y0 = s->y0, *y1 = s->y1, *k1 = k[0], *k6 = k[5], *k7 = k[6],
+               *k8 = k[7], *k9 = k[8], *k10 = k[9], *k11 = k[10], *k12 = k[11],
+               *k13 = k[12], *k14 = k[13], *k15 = k[14], *k16 = k[15];
+  IVDEP
+  for (size_t i = 0; i < n; i++)
+    y[i] = y0[i] + cd * (y1[i] - y0[i]) + w[0] * k1[i] + w[1] * k6[i] +
+           w[2] * k7[i] + w[3] * k8[i] + w[4] * k9[i] + w[5] * k10[i] +
+           w[6] * k11[i] + w[7] * k12[i] + w[8] * k13[i] + w[9] * k14[i] +
+           w[10] * k15[i] + w[11] * k16[i];
   return GSL_SUCCESS;
 }
