@@ -53,17 +53,6 @@ static int cmp(const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
-static double setting(const coning_case *c, const char *key, double def)
-{
-  const coning_analysis *an = c->analysis;
-  const coning_param *q =
-      coning_param_find(an->settings, an->nsettings, CONING_SEC_SETTINGS, key);
-  if (!q) return def;
-  if (q->type == CONING_ENUM)
-    return *(const int *)((const char *)c->s + q->offset);
-  return *(const double *)((const char *)c->s + q->offset);
-}
-
 /* The model's rhs in GSL's signature, for the stepper used directly. */
 static int model_rhs(double t, const double y[], double f[], void *vc)
 {
@@ -186,20 +175,19 @@ int main(int argc, char **argv)
     return 2;
   }
   const coning_model *m = c.model;
+  /* the run settings as the analyses read them: the struct starts at the
+   * method key (CONING_RUN_PARAMS) */
+  const coning_param *qm =
+      coning_param_find(c.analysis->settings, c.analysis->nsettings,
+                        CONING_SEC_SETTINGS, "method");
+  if (!qm) {
+    fprintf(stderr, "%s: analysis has no run settings\n", deck);
+    return 2;
+  }
   coning_integ_opts o;
-  coning_integ_opts_default(&o);
-  static const char *const names[] = {"rk8pd",  "rkf45",   "rkck",   "rk4",
-                                      "rk2",    "msadams", "rk4imp", "rk2imp",
-                                      "rk1imp", "bsimp",   "msbdf",  "dop853"};
-  int mi = (int)setting(&c, "method", 0);
-  o.method = method ? method : names[mi >= 0 && mi < 12 ? mi : 0];
-  o.rtol = setting(&c, "rtol", o.rtol);
-  o.atol = setting(&c, "atol", o.atol);
-  o.h0 = setting(&c, "h0", 0);
-  o.hmax = setting(&c, "h_max", 0);
-  o.hmin = setting(&c, "h_min", 0);
-  o.t_end = setting(&c, "t_end", 0);
-  o.dt_out = setting(&c, "dt_out", 0);
+  coning_run_settings_opts(
+      (const coning_run_settings *)((const char *)c.s + qm->offset), &o);
+  if (method) o.method = method;
   const size_t dim = m->dim(c.p);
   double *y0 = malloc(2 * dim * sizeof *y0), *y1 = y0 + dim;
   if (m->init(c.p, y0, &err)) {
@@ -242,9 +230,9 @@ int main(int argc, char **argv)
     printf("coning %-26s %-7s %s dim %zu steps %lu rejected %lu nfev %lu "
            "samples %lu rhs/step %.2f rhs/sample %.2f wall min %.6f med %.6f "
            "max %.6f\n",
-           b ? b + 1 : deck, o.method, mode ? "nosamples" : "samples  ", dim,
-           st[mode].steps, st[mode].rejected, st[mode].nfev, st[mode].nsamples,
-           (double)st[mode].nfev / (double)st[mode].steps,
+           b ? b + 1 : deck, st[mode].method, mode ? "nosamples" : "samples  ",
+           dim, st[mode].steps, st[mode].rejected, st[mode].nfev,
+           st[mode].nsamples, (double)st[mode].nfev / (double)st[mode].steps,
            st[mode].nsamples ? (double)st[mode].nfev / (double)st[mode].nsamples
                              : 0.0,
            v[0], v[reps / 2], v[reps - 1]);

@@ -100,11 +100,13 @@ static void test_methods(void)
   static const struct {
     const char *m;
     double rtol, bar;
-  } ms[] = {
-      {"rk8pd", 1e-10, 1e-8},  {"rkf45", 1e-10, 1e-7}, {"rkck", 1e-10, 1e-7},
-      {"rk4", 1e-10, 1e-6},    {"rk2", 1e-9, 1e-5},    {"msadams", 1e-10, 1e-6},
-      {"rk4imp", 1e-10, 1e-7}, {"rk2imp", 1e-8, 1e-4}, {"rk1imp", 1e-6, 1e-1},
-      {"bsimp", 1e-10, 1e-7},  {"msbdf", 1e-9, 1e-4}};
+  } ms[] = {{"dop853", 1e-10, 1e-8}, {"auto", 1e-10, 1e-8},
+            {"rk8pd", 1e-10, 1e-8},  {"rkf45", 1e-10, 1e-7},
+            {"rkck", 1e-10, 1e-7},   {"rk4", 1e-10, 1e-6},
+            {"rk2", 1e-9, 1e-5},     {"msadams", 1e-10, 1e-6},
+            {"rk4imp", 1e-10, 1e-7}, {"rk2imp", 1e-8, 1e-4},
+            {"rk1imp", 1e-6, 1e-1},  {"bsimp", 1e-10, 1e-7},
+            {"msbdf", 1e-9, 1e-4}};
   for (size_t k = 0; k < sizeof ms / sizeof ms[0]; k++) {
     for (int with_jac = 0; with_jac < 2; with_jac++) {
       osc_p p = {2.385, INFINITY, 0, 0};
@@ -141,27 +143,39 @@ static void test_methods(void)
 }
 
 /* Samples do not constrain the step: the step count with dt_out = 1e-3 is
- * the same as with no samples at all. */
+ * the same as with no samples at all. With dop853 they cost at most the 3
+ * evaluations of the continuous extension per step. */
 static void test_samples_free(void)
 {
   osc_p p = {2.385, INFINITY, 0, 0};
+  static const char *const meth[] = {"dop853", "rk8pd"};
   coning_integ_opts o;
   coning_integ_opts_default(&o);
   o.t_end = 20;
   coning_err err;
-  unsigned long steps[2];
-  for (int k = 0; k < 2; k++) {
-    o.dt_out = k ? 1e-3 : o.t_end;
-    coning_integ *w = coning_integ_alloc(&osc, &p, &o, &err);
-    double y0[2] = {1, 0};
-    acc a = {p.w, 0, 0, 0, 1};
-    coning_integ_stats st;
-    CHECK_OK(coning_integ_run(w, y0, cb, &a, NULL, &st, &err), &err);
-    steps[k] = st.steps;
-    CHECK(a.worst < 1e-8, "dense samples error %.3g", a.worst);
-    coning_integ_free(w);
+  for (int m = 0; m < 2; m++) {
+    unsigned long steps[2], nfev[2];
+    o.method = meth[m];
+    for (int k = 0; k < 2; k++) {
+      o.dt_out = k ? 1e-3 : o.t_end;
+      coning_integ *w = coning_integ_alloc(&osc, &p, &o, &err);
+      double y0[2] = {1, 0};
+      acc a = {p.w, 0, 0, 0, 1};
+      coning_integ_stats st;
+      CHECK_OK(coning_integ_run(w, y0, cb, &a, NULL, &st, &err), &err);
+      steps[k] = st.steps, nfev[k] = st.nfev;
+      CHECK(a.worst < 1e-8, "%s: dense samples error %.3g", meth[m], a.worst);
+      CHECK(!strcmp(st.method, meth[m]), "method used %s", st.method);
+      coning_integ_free(w);
+    }
+    CHECK(steps[0] == steps[1], "%s: steps %lu vs %lu", meth[m], steps[0],
+          steps[1]);
+    if (m == 0)
+      CHECK(nfev[1] <= nfev[0] + 3 * steps[1],
+            "dop853: %lu evaluations with samples, %lu without (%lu steps)",
+            nfev[1], nfev[0], steps[1]);
   }
-  CHECK(steps[0] == steps[1], "steps %lu vs %lu", steps[0], steps[1]);
+  o.method = "auto";
   /* h_max does constrain it */
   o.hmax = 0.01, o.dt_out = 1;
   coning_integ *w = coning_integ_alloc(&osc, &p, &o, &err);
@@ -219,16 +233,21 @@ static void test_failure(void)
   coning_integ_opts_default(&o);
   o.t_end = 2;
   coning_err err;
-  coning_integ *w = coning_integ_alloc(&blow, NULL, &o, &err);
-  double y0[1] = {1}, y1[1];
-  coning_integ_stats st;
-  int rc = coning_integ_run(w, y0, NULL, NULL, y1, &st, &err);
-  CHECK(rc == CONING_ENUMERIC, "rc %d", rc);
-  CHECK(strstr(err.msg, "numerical failure at t = ") && strstr(err.msg, "x="),
-        "msg: %s", err.msg);
-  CHECK(st.t > 0.99 && st.t <= 1.0 + 1e-9 && y1[0] > 100, "t %.17g y %g", st.t,
-        y1[0]);
-  coning_integ_free(w);
+  static const char *const meth[] = {"dop853", "rk8pd"};
+  for (int m = 0; m < 2; m++) {
+    o.method = meth[m];
+    coning_integ *w = coning_integ_alloc(&blow, NULL, &o, &err);
+    double y0[1] = {1}, y1[1];
+    coning_integ_stats st;
+    int rc = coning_integ_run(w, y0, NULL, NULL, y1, &st, &err);
+    CHECK(rc == CONING_ENUMERIC, "%s: rc %d", meth[m], rc);
+    CHECK(strstr(err.msg, "numerical failure at t = ") && strstr(err.msg, "x="),
+          "%s: msg: %s", meth[m], err.msg);
+    CHECK(st.t > 0.99 && st.t <= 1.0 + 1e-9 && y1[0] > 100, "%s: t %.17g y %g",
+          meth[m], st.t, y1[0]);
+    coning_integ_free(w);
+  }
+  o.method = "auto";
   /* bad options */
   o.t_end = -1;
   CHECK(coning_integ_alloc(&blow, NULL, &o, &err) == NULL &&
@@ -240,10 +259,45 @@ static void test_failure(void)
         "unknown method accepted");
 }
 
+/* auto: the model's integ_method if it names one, else dop853. */
+static void test_auto(void)
+{
+  osc_p p = {2.385, INFINITY, 0, 0};
+  coning_integ_opts o;
+  coning_integ_opts_default(&o);
+  CHECK(!strcmp(o.method, "auto"), "default method %s", o.method);
+  CHECK(coning_integ_method_known("auto") &&
+            coning_integ_method_known("dop853"),
+        "auto/dop853 unknown");
+  CHECK(strstr(coning_integ_methods(), "auto|dop853|rk8pd") != NULL,
+        "methods: %s", coning_integ_methods());
+  o.t_end = 1, o.dt_out = 0.1;
+  coning_err err;
+  static const char *const want[] = {"dop853", "rkck"};
+  for (int k = 0; k < 2; k++) {
+    osc.integ_method = k ? "rkck" : NULL;
+    coning_integ *w = coning_integ_alloc(&osc, &p, &o, &err);
+    double y0[2] = {1, 0};
+    coning_integ_stats st;
+    CHECK_OK(coning_integ_run(w, y0, NULL, NULL, NULL, &st, &err), &err);
+    CHECK(!strcmp(st.method, want[k]), "auto resolved to %s, want %s",
+          st.method, want[k]);
+    coning_integ_free(w);
+  }
+  osc.integ_method = NULL;
+  /* a model's bad choice is reported like a deck's */
+  osc.integ_method = "rk45";
+  CHECK(coning_integ_alloc(&osc, &p, &o, &err) == NULL &&
+            strstr(err.msg, "unknown integration method \"rk45\""),
+        "bad model method: %s", err.msg);
+  osc.integ_method = NULL;
+}
+
 int main(void)
 {
   coning_init();
   test_methods();
+  test_auto();
   test_samples_free();
   test_events();
   test_failure();

@@ -30,7 +30,8 @@ typedef struct {
 } coning_run_settings;
 
 #define CONING_RUN_METHODS                                                     \
-  "rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|bsimp|msbdf|dop853"
+  "auto|dop853|rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|bsimp|"   \
+  "msbdf"
 
 #define CONING_RUN_PARAMS(type, f)                                              \
   {"method",                                                                    \
@@ -45,7 +46,8 @@ typedef struct {
    CONING_RUN_METHODS,                                                          \
    0,                                                                           \
    0,                                                                           \
-   "integration method (GSL odeiv2); bsimp, msbdf, rk*imp are implicit"},       \
+   "integration method: auto (the model's choice, else dop853), dop853 "        \
+   "(dense output), or GSL odeiv2's; bsimp, msbdf, rk*imp are implicit"},       \
       {"rtol",                                                                  \
        "1",                                                                     \
        CONING_REAL,                                                             \

@@ -1,12 +1,14 @@
-/* coning/integrate.h -- ODE integration through GSL odeiv2.
+/* coning/integrate.h -- ODE integration: dop853 (coning/dop853.h) or GSL
+ * odeiv2's methods.
  *
  * Adaptive stepping to t_end with the output sampled every dt_out without
- * constraining the step: a sample falling inside an accepted step is
- * produced by one extra step of the same method from the step's start
- * (explicit Runge-Kutta methods); implicit and multistep methods step to
- * the sample times. Events the model declares (next_event) are stepped to
- * exactly. The workspace is allocated once and reused across runs (cone
- * sweeps). */
+ * constraining the step: a sample falling inside an accepted step comes
+ * from dop853's continuous extension (3 evaluations per step with
+ * samples), or for GSL's explicit Runge-Kutta methods from one extra step
+ * of the same method from the step's start; implicit and multistep
+ * methods step to the sample times. Events the model declares (next_event) are
+ * stepped to exactly. The workspace is allocated once and reused across runs
+ * (cone sweeps). */
 #ifndef CONING_INTEGRATE_H
 #define CONING_INTEGRATE_H
 
@@ -19,8 +21,10 @@ extern "C" {
 #endif
 
 typedef struct {
-  const char *method;      /* rk8pd (default), rkf45, rkck, rk4, rk2, msadams,
-                              rk4imp, rk2imp, rk1imp, bsimp, msbdf (stiff) */
+  const char *method;      /* auto (default: the model's integ_method, else
+                              dop853), dop853, or GSL's rk8pd, rkf45, rkck,
+                              rk4, rk2, msadams, rk4imp, rk2imp, rk1imp,
+                              bsimp, msbdf (stiff) */
   double rtol, atol;       /* GSL standard control on y */
   double h0;               /* first step, s (0: auto) */
   double hmax;             /* largest step, s (0 or inf: none) */
@@ -30,7 +34,7 @@ typedef struct {
   unsigned long max_steps; /* 0: unlimited */
 } coning_integ_opts;
 
-/* Defaults: rk8pd, rtol 1e-10, atol 1e-12, t0 0, t_end 0, dt_out 0. */
+/* Defaults: auto, rtol 1e-10, atol 1e-12, t0 0, t_end 0, dt_out 0. */
 void coning_integ_opts_default(coning_integ_opts *o);
 
 typedef struct {
@@ -43,6 +47,7 @@ typedef struct {
   double t;               /* time reached */
   double h;               /* last step size */
   double wall_s;          /* wall time of the run */
+  const char *method;     /* the method used (auto resolved) */
 } coning_integ_stats;
 
 /* Called at t0 and every dt_out (and at t_end). Non-zero return stops the

@@ -122,6 +122,11 @@ struct coning_model {
   /* Cone angle (rad) beyond which the model's equations do not hold (small-
    * angle linearisations); `simulate` stops there. 0: no limit. */
   double cone_valid_max;
+  /* Integration method for decks that name none (method: auto), when the
+   * library default (dop853) does not suit the equations, e.g. "rk8pd"
+   * for a stiff interface whose steps are stability-limited. NULL: the
+   * default. */
+  const char *integ_method;
 };
 
 /* The registry (src/models/registry.c holds the only list). */

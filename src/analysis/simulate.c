@@ -321,7 +321,7 @@ static int sim_run(coning_job *job, coning_err *err)
   /* whatever happened, keep what was computed */
   cJSON *js =
       cJSON_AddObjectToObject(coning_summary_json(job->summary), "integrator");
-  cJSON_AddStringToObject(js, "method", o.method);
+  cJSON_AddStringToObject(js, "method", st.method ? st.method : o.method);
   cJSON_AddNumberToObject(js, "rtol", o.rtol);
   cJSON_AddNumberToObject(js, "atol", o.atol);
   cJSON_AddNumberToObject(js, "steps", (double)st.steps);

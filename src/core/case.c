@@ -175,8 +175,8 @@ void coning_run_settings_opts(const coning_run_settings *s,
                               coning_integ_opts *o)
 {
   static const char *const names[] = {
-      "rk8pd", "rkf45",  "rkck",  "rk4",   "rk2",   "msadams",
-      "rk4imp", "rk2imp", "rk1imp", "bsimp", "msbdf", "dop853"};
+      "auto",    "dop853", "rk8pd",  "rkf45",  "rkck",  "rk4",  "rk2",
+      "msadams", "rk4imp", "rk2imp", "rk1imp", "bsimp", "msbdf"};
   enum { NNAMES = sizeof names / sizeof names[0] };
   coning_integ_opts_default(o);
   o->method =

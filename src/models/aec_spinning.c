@@ -124,4 +124,5 @@ const coning_model coning_model_aec_spinning = {
     .plot_outputs = coning_aec_plot_outputs,
     /* first order in the transverse rates (Eqs. 4a/4b) */
     .cone_valid_max = 30.0 * M_PI / 180.0,
+    .integ_method = "rk8pd", /* the stiff interface: see aec_bearing.c */
 };
