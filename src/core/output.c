@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <cjson/cJSON.h>
 #include "coning/output.h"
+#include "core/numfmt.h"
 
 struct coning_outdir {
   char *dir;
@@ -157,6 +158,7 @@ struct coning_csv {
   coning_outfile *file;
   FILE *f;
   size_t ncols;
+  char line[]; /* one row: ncols numbers, commas, newline */
 };
 
 const char *coning_csv_label(const char *name, const char *unit, char *buf,
@@ -215,13 +217,16 @@ int coning_csv_open_text(coning_outdir *o, const char *name, size_t ncols,
                          coning_err *err)
 {
   *out = NULL;
-  coning_csv *c = calloc(1, sizeof *c);
+  coning_csv *c = calloc(1, sizeof *c + ncols * (CONING_FMT_G_MAX + 1) + 2);
   if (!c) return coning_errf(err, CONING_ENOMEM, "out of memory");
   if (coning_outfile_open(o, name, &c->file, err)) {
     free(c);
     return err->code;
   }
   c->f = coning_outfile_stream(c->file);
+  /* rows of ~100-300 bytes: a 64 KiB buffer writes in fewer system calls
+   * than stdio's default (measured: see bench/run_speed.sh) */
+  setvbuf(c->f, NULL, _IOFBF, (size_t)1 << 16);
   c->ncols = ncols;
   for (size_t i = 0; i < ncols; i++) {
     char lab[160];
@@ -235,21 +240,29 @@ int coning_csv_open_text(coning_outdir *o, const char *name, size_t ncols,
   return CONING_OK;
 }
 
-static void put_value(FILE *f, double v)
+/* The row formatted into c->line ("%.10g" by coning_fmt_g, printf's own
+ * characters at a sixth of the cost); its length. */
+static size_t format_row(coning_csv *c, const double v[])
 {
-  if (isfinite(v))
-    fprintf(f, "%.10g", v);
-  else
-    fputs(isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"), f);
+  char *p = c->line;
+  for (size_t i = 0; i < c->ncols; i++) {
+    if (i) *p++ = ',';
+    if (isfinite(v[i])) {
+      p += coning_fmt_g(p, v[i], 10);
+    } else {
+      const char *s = isnan(v[i]) ? "nan" : (v[i] > 0 ? "inf" : "-inf");
+      const size_t n = strlen(s);
+      memcpy(p, s, n), p += n;
+    }
+  }
+  return (size_t)(p - c->line);
 }
 
 int coning_csv_row(coning_csv *c, const double v[], coning_err *err)
 {
-  for (size_t i = 0; i < c->ncols; i++) {
-    if (i) fputc(',', c->f);
-    put_value(c->f, v[i]);
-  }
-  if (fputc('\n', c->f) == EOF)
+  size_t n = format_row(c, v);
+  c->line[n++] = '\n';
+  if (fwrite(c->line, 1, n, c->f) != n)
     return coning_errf(err, CONING_EIO, "CSV write failed: %s",
                        strerror(errno));
   return CONING_OK;
@@ -258,10 +271,7 @@ int coning_csv_row(coning_csv *c, const double v[], coning_err *err)
 int coning_csv_row_text(coning_csv *c, const double v[], const char *text,
                         coning_err *err)
 {
-  for (size_t i = 0; i < c->ncols; i++) {
-    if (i) fputc(',', c->f);
-    put_value(c->f, v[i]);
-  }
+  fwrite(c->line, 1, format_row(c, v), c->f);
   fputc(',', c->f);
   fputc('"', c->f);
   for (const char *s = text ? text : ""; *s; s++) {
