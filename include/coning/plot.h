@@ -1,6 +1,13 @@
 /* coning/plot.h -- line plots through PLplot, written as PNG (pngcairo) and
  * SVG (svgcairo) beside the run's other outputs.
  *
+ * A plot has a few thousand pixels across, so lines are drawn decimated to
+ * that resolution: per pixel column the first, lowest, highest and last
+ * point (the "M4" envelope, which rasterises as the full line does and
+ * keeps every peak). coning_plot_write does it for any line series whose x
+ * is non-decreasing; coning_plot_decim does it while a run streams its
+ * samples, in memory independent of the run's length.
+ *
  * PLplot keeps process-wide stream state, so plots are drawn from one
  * thread (the CLI's), never inside sweep workers. */
 #ifndef CONING_PLOT_H
@@ -46,6 +53,27 @@ typedef struct {
   size_t npanels;    /* stacked vertically (or a grid if > 3) */
   int width, height; /* pixels; 0: 1000 x 300 per panel */
 } coning_figure;
+
+/* ---- streaming decimation ------------------------------------------------
+ * nseries series sharing x, added point by point with x non-decreasing,
+ * kept as nbins bins of first/min/max/last over [x0, x1). A point beyond
+ * the range merges the bins pairwise (doubling their width), so any run
+ * fits; memory is O(nbins nseries). Non-finite y values are skipped. */
+typedef struct coning_plot_decim coning_plot_decim;
+
+/* CONING_PLOT_DECIM_BINS: more than the pixels of a panel's width. */
+enum { CONING_PLOT_DECIM_BINS = 1024 };
+
+coning_plot_decim *coning_plot_decim_alloc(size_t nseries, size_t nbins,
+                                           double x0, double x1);
+void coning_plot_decim_free(coning_plot_decim *d); /* accepts NULL */
+void coning_plot_decim_add(coning_plot_decim *d, double x, const double y[]);
+/* Upper bound on the points of one series (4 per bin). */
+size_t coning_plot_decim_cap(const coning_plot_decim *d);
+/* Series k's points in x order into x[], y[] (coning_plot_decim_cap each);
+ * returns their number. */
+size_t coning_plot_decim_get(const coning_plot_decim *d, size_t k, double *x,
+                             double *y);
 
 /* Write DIR/base.png and DIR/base.svg. */
 /* For each panel with a legend, choose the top corner (left or right)

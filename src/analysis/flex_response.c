@@ -208,8 +208,8 @@ typedef struct {
   double *row;
   coning_err *err;
   int failed;
-  double *pt, *pv[4]; /* plot buffers */
-  size_t pn, pcap;
+  coning_plot_decim *pd; /* theta2, theta3, gamma (arcsec) for the plot */
+  size_t pn;
 } hist_ctx;
 
 static int hsample(double t, const double y[], size_t dim, void *vc)
@@ -237,10 +237,10 @@ static int hsample(double t, const double y[], size_t dim, void *vc)
       h->row[1 + i] = h->out[i] * m->outputs[i].scale;
     if (coning_csv_row(h->csv, h->row, h->err)) return h->failed = 1, -1;
   }
-  if (h->pt && h->pn < h->pcap) {
-    h->pt[h->pn] = t;
-    for (int i = 0; i < 4; i++)
-      h->pv[i][h->pn] = h->out[i] * ARCSEC;
+  if (h->pd) {
+    const double pv[3] = {h->out[1] * ARCSEC, h->out[2] * ARCSEC,
+                          h->out[3] * ARCSEC};
+    coning_plot_decim_add(h->pd, t, pv);
     h->pn++;
   }
   return 0;
@@ -280,15 +280,10 @@ static int history(const coning_flex_params *p, const resp_settings *s,
     if ((rc = coning_csv_open(out, fn, 1 + m->noutputs, names, units, &h.csv,
                               err)))
       goto done;
-    if (s->plots) {
-      h.pcap = 200000;
-      h.pt = malloc(5 * h.pcap * sizeof *h.pt);
-      if (!h.pt) {
-        rc = coning_errf(err, CONING_ENOMEM, "out of memory");
-        goto done;
-      }
-      for (int i = 0; i < 4; i++)
-        h.pv[i] = h.pt + (size_t)(i + 1) * h.pcap;
+    if (s->plots && !(h.pd = coning_plot_decim_alloc(3, CONING_PLOT_DECIM_BINS,
+                                                     o.t0, o.t_end))) {
+      rc = coning_errf(err, CONING_ENOMEM, "out of memory");
+      goto done;
     }
   }
   if ((rc = m->init(p, y0, err))) goto done;
@@ -307,28 +302,32 @@ static int history(const coning_flex_params *p, const resp_settings *s,
       coning_csv_discard(h.csv);
     h.csv = NULL;
   }
-  if (!rc && h.pt && h.pn > 1) {
+  if (!rc && h.pd && h.pn > 1) {
     coning_figure fig;
     memset(&fig, 0, sizeof fig);
     static const char *const tl[] = {"theta2 (coning)",
                                      "theta3 (platform pointing)",
                                      "gamma (antenna pointing)"};
-    const int which[3] = {1, 2, 3};
-    for (int i = 0; i < 3; i++) {
+    const size_t cap = coning_plot_decim_cap(h.pd);
+    double *xy = malloc(6 * cap * sizeof *xy);
+    if (!xy) rc = coning_errf(err, CONING_ENOMEM, "out of memory");
+    for (int i = 0; i < 3 && xy; i++) {
+      double *xs = xy + 2 * (size_t)i * cap, *ys = xs + cap;
+      const size_t n = coning_plot_decim_get(h.pd, (size_t)i, xs, ys);
       fig.panel[i] =
           (coning_panel){.title = tl[i], .xlabel = "t (s)", .ylabel = "arcsec"};
-      fig.panel[i].series[0] =
-          (coning_series){h.pt, h.pv[which[i]], h.pn, NULL, 0};
+      fig.panel[i].series[0] = (coning_series){xs, ys, n, NULL, 0};
       fig.panel[i].nseries = 1;
     }
     fig.npanels = 3;
-    rc = coning_plot_write(&fig, out, name, err);
+    if (xy) rc = coning_plot_write(&fig, out, name, err);
+    free(xy);
   }
   memcpy(peak, h.peak, sizeof h.peak);
 done:
   coning_csv_discard(h.csv);
   coning_integ_free(w);
-  free(h.pt);
+  coning_plot_decim_free(h.pd);
   free(buf);
   return rc;
 }

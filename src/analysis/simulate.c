@@ -42,8 +42,6 @@ static const coning_param settings[] = {
      "limit, e.g. 30 deg for small-angle equations; 0: never)"},
 };
 
-enum { PLOT_CAP = 1 << 18 }; /* samples kept for plots before thinning */
-
 typedef struct {
   const coning_case *c;
   const sim_settings *s;
@@ -53,10 +51,12 @@ typedef struct {
   double *row; /* t + outputs, display units */
   double *out; /* outputs, SI */
   size_t nout;
-  /* plot buffers: t + plotted outputs */
-  double *pb;
-  size_t pn, pstride, pcount, npl;
+  /* plotted outputs, decimated as they stream (memory independent of the
+   * run's length; peaks kept) */
+  coning_plot_decim *pd;
+  size_t npl;
   int pl[8];
+  double prow[8];
   coning_rate *rate;
   double *first, *last, *mx, *mn;
   size_t nsamp;
@@ -100,21 +100,10 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   if (x->rate)
     coning_rate_add(x->rate, t, x->out[m->cone_output],
                     x->out[m->phase_output]);
-  if (x->pb) {
-    if (x->pcount++ % x->pstride == 0) {
-      if (x->pn == PLOT_CAP) { /* thin to every other sample */
-        for (size_t k = 0; k < PLOT_CAP / 2; k++)
-          memcpy(x->pb + k * (1 + x->npl), x->pb + 2 * k * (1 + x->npl),
-                 (1 + x->npl) * sizeof *x->pb);
-        x->pn = PLOT_CAP / 2;
-        x->pstride *= 2;
-      }
-      double *r = x->pb + x->pn * (1 + x->npl);
-      r[0] = t;
-      for (size_t j = 0; j < x->npl; j++)
-        r[1 + j] = x->row[1 + x->pl[j]];
-      x->pn++;
-    }
+  if (x->pd) {
+    for (size_t j = 0; j < x->npl; j++)
+      x->prow[j] = x->row[1 + x->pl[j]];
+    coning_plot_decim_add(x->pd, t, x->prow);
   }
   if (x->job->progress && x->nsamp % (size_t)x->s->progress_every == 0)
     x->job->progress(x->job->progress_ctx, t / x->s->run.t_end, "simulate");
@@ -149,12 +138,9 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   memset(&fig, 0, sizeof fig);
   char ttl[200];
   fig.title = page_title(x->c, "histories", ttl, sizeof ttl);
-  size_t stride = 1 + x->npl;
-  double *cols = malloc(x->pn * stride * sizeof *cols);
+  const size_t cap = coning_plot_decim_cap(x->pd);
+  double *cols = malloc(2 * cap * x->npl * sizeof *cols);
   if (!cols) return coning_errf(err, CONING_ENOMEM, "plot: out of memory");
-  for (size_t j = 0; j < stride; j++)
-    for (size_t k = 0; k < x->pn; k++)
-      cols[j * x->pn + k] = x->pb[k * stride + j];
   char labels[8][96];
   for (size_t j = 0; j < x->npl && j < CONING_PLOT_MAX_PANELS; j++) {
     coning_panel *p = &fig.panel[fig.npanels++];
@@ -162,8 +148,9 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
     p->xlabel = "t (s)";
     p->ylabel = labels[j];
     p->title = m->outputs[x->pl[j]].doc;
-    p->series[0] =
-        (coning_series){cols, cols + (1 + j) * x->pn, x->pn, NULL, 0};
+    double *xs = cols + 2 * j * cap, *ys = xs + cap;
+    const size_t n = coning_plot_decim_get(x->pd, j, xs, ys);
+    p->series[0] = (coning_series){xs, ys, n, NULL, 0};
     p->nseries = 1;
   }
   int rc = coning_plot_write(&fig, o, "histories", err);
@@ -305,8 +292,8 @@ static int sim_run(coning_job *job, coning_err *err)
       if (!pl) pl = first4;
       for (size_t j = 0; pl[j] >= 0 && j < 6; j++)
         if ((size_t)pl[j] < m->noutputs) x.pl[x.npl++] = pl[j];
-      x.pstride = 1;
-      if (!(x.pb = malloc(PLOT_CAP * (1 + x.npl) * sizeof *x.pb))) {
+      if (x.npl && !(x.pd = coning_plot_decim_alloc(
+                         x.npl, CONING_PLOT_DECIM_BINS, o.t0, o.t_end))) {
         rc = coning_errf(err, CONING_ENOMEM, "out of memory");
         goto out;
       }
@@ -348,7 +335,7 @@ static int sim_run(coning_job *job, coning_err *err)
     x.csv = NULL;
   }
   if (!rc && x.rate) rc = rate_outputs(&x, job, err);
-  if (!rc && x.pb && x.pn > 1) rc = write_plots(&x, job->out, err);
+  if (!rc && x.pd && x.nsamp > 1) rc = write_plots(&x, job->out, err);
   if (irc) {
     *err = ierr;
     rc = irc;
@@ -357,7 +344,7 @@ out:
   coning_csv_discard(x.csv);
   coning_integ_free(w);
   coning_rate_free(x.rate);
-  free(x.pb);
+  coning_plot_decim_free(x.pd);
   free(buf);
   return rc;
 }

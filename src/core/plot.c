@@ -17,6 +17,127 @@ static const int palette[][3] = {
     {44, 160, 44},   {255, 127, 14},  {148, 103, 189}, {140, 86, 75},
     {227, 119, 194}, {127, 127, 127}, {188, 189, 34}};
 
+/* ---- decimation: first/min/max/last per bin -----------------------------
+ * A record per (bin, series): the first, lowest, highest and last point
+ * that fell in the bin (xf = NAN: none). Drawn in x order, these four per
+ * pixel column rasterise as the whole line does (the "M4" aggregation of
+ * Jugel et al., VLDB 2014) and every extreme is kept. */
+typedef struct {
+  double xf, yf, xl, yl, xn, yn, xx, yx;
+} drec;
+
+struct coning_plot_decim {
+  size_t ns, nb;
+  double x0, w; /* bin b covers [x0 + b w, x0 + (b+1) w) */
+  drec *r;      /* nb x ns */
+};
+
+static void drec_clear(drec *r)
+{
+  r->xf = NAN;
+}
+
+static drec drec_merge(const drec *a, const drec *b)
+{
+  if (isnan(a->xf)) return *b;
+  if (isnan(b->xf)) return *a;
+  drec m = *a;
+  m.xl = b->xl, m.yl = b->yl;
+  if (b->yn < m.yn) m.xn = b->xn, m.yn = b->yn;
+  if (b->yx > m.yx) m.xx = b->xx, m.yx = b->yx;
+  return m;
+}
+
+coning_plot_decim *coning_plot_decim_alloc(size_t nseries, size_t nbins,
+                                           double x0, double x1)
+{
+  if (nseries == 0 || nbins < 2) return NULL;
+  coning_plot_decim *d = calloc(1, sizeof *d);
+  if (!d) return NULL;
+  d->nb = nbins + (nbins & 1); /* even: bins merge pairwise */
+  d->ns = nseries;
+  d->x0 = isfinite(x0) ? x0 : 0.0;
+  d->w = x1 > x0 && isfinite(x1) ? (x1 - x0) / (double)d->nb : 1.0;
+  if (!(d->r = malloc(d->nb * d->ns * sizeof *d->r))) {
+    free(d);
+    return NULL;
+  }
+  for (size_t i = 0; i < d->nb * d->ns; i++)
+    drec_clear(&d->r[i]);
+  return d;
+}
+
+void coning_plot_decim_free(coning_plot_decim *d)
+{
+  if (!d) return;
+  free(d->r);
+  free(d);
+}
+
+size_t coning_plot_decim_cap(const coning_plot_decim *d)
+{
+  return 4 * d->nb;
+}
+
+/* Double the bin width: bins 2j, 2j+1 become bin j. */
+static void decim_widen(coning_plot_decim *d)
+{
+  const size_t ns = d->ns, h = d->nb / 2;
+  for (size_t j = 0; j < h; j++)
+    for (size_t k = 0; k < ns; k++) {
+      drec m = drec_merge(&d->r[2 * j * ns + k], &d->r[(2 * j + 1) * ns + k]);
+      d->r[j * ns + k] = m;
+    }
+  for (size_t i = h * ns; i < d->nb * ns; i++)
+    drec_clear(&d->r[i]);
+  d->w *= 2;
+}
+
+void coning_plot_decim_add(coning_plot_decim *d, double x, const double y[])
+{
+  if (!isfinite(x)) return;
+  double fb = (x - d->x0) / d->w;
+  while (fb >= (double)d->nb) {
+    decim_widen(d);
+    fb = (x - d->x0) / d->w;
+  }
+  const size_t b = fb > 0 ? (size_t)fb : 0;
+  drec *r = d->r + b * d->ns;
+  for (size_t k = 0; k < d->ns; k++, r++) {
+    const double v = y[k];
+    if (!isfinite(v)) continue;
+    if (isnan(r->xf)) {
+      *r = (drec){x, v, x, v, x, v, x, v};
+      continue;
+    }
+    r->xl = x, r->yl = v;
+    if (v < r->yn) r->xn = x, r->yn = v;
+    if (v > r->yx) r->xx = x, r->yx = v;
+  }
+}
+
+size_t coning_plot_decim_get(const coning_plot_decim *d, size_t k, double *x,
+                             double *y)
+{
+  size_t m = 0;
+  for (size_t b = 0; b < d->nb; b++) {
+    const drec *r = &d->r[b * d->ns + k];
+    if (isnan(r->xf)) continue;
+    double px[4] = {r->xf, r->xn, r->xx, r->xl},
+           py[4] = {r->yf, r->yn, r->yx, r->yl};
+    /* x order (first <= min, max <= last already; min and max either way) */
+    if (px[2] < px[1]) {
+      double tx = px[1], ty = py[1];
+      px[1] = px[2], py[1] = py[2], px[2] = tx, py[2] = ty;
+    }
+    for (int i = 0; i < 4; i++) {
+      if (m && x[m - 1] == px[i] && y[m - 1] == py[i]) continue;
+      x[m] = px[i], y[m] = py[i], m++;
+    }
+  }
+  return m;
+}
+
 static double tr(double v, int log)
 {
   if (!log) return v;
@@ -69,6 +190,36 @@ static int span_decades(const coning_panel *p, int y)
   return hi > lo && log10(hi / lo) >= 1.0;
 }
 
+/* A long line series with x non-decreasing (a time history), decimated
+ * into bx, by (4 CONING_PLOT_DECIM_BINS each); 0 if it does not qualify or
+ * memory is short (then it is drawn whole). */
+static size_t decimate_series(const coning_series *se, int logy, double *bx,
+                              double *by)
+{
+  if (se->style == 1 || se->n <= 4 * (size_t)CONING_PLOT_DECIM_BINS) return 0;
+  double x0 = INFINITY, x1 = -INFINITY, prev = -INFINITY;
+  for (size_t i = 0; i < se->n; i++) {
+    const double x = se->x[i];
+    if (!isfinite(x)) continue;
+    if (x < prev) return 0; /* not a history: a locus or a scatter */
+    prev = x;
+    x0 = fmin(x0, x), x1 = fmax(x1, x);
+  }
+  if (!(x1 > x0)) return 0;
+  coning_plot_decim *d =
+      coning_plot_decim_alloc(1, CONING_PLOT_DECIM_BINS, x0, x1);
+  if (!d) return 0;
+  /* the last point must fall inside the range: widen by a hair */
+  d->w *= 1.0 + 1e-12;
+  for (size_t i = 0; i < se->n; i++) {
+    const double y = tr(se->y[i], logy);
+    coning_plot_decim_add(d, se->x[i], &y);
+  }
+  const size_t m = coning_plot_decim_get(d, 0, bx, by);
+  coning_plot_decim_free(d);
+  return m;
+}
+
 /* Panels are laid out by hand on one page (not plssub) so that a page
  * title can span the whole width. (c0, r0)-(c1, r1): the panel's cell in
  * normalised page coordinates. */
@@ -97,14 +248,15 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
         p->title ? p->title : "");
   for (size_t s = 0; s < p->nseries; s++) {
     const coning_series *se = &p->series[s];
-    size_t m = 0;
-    for (size_t i = 0; i < se->n; i++) {
-      double x = tr(se->x[i], p->logx), y = tr(se->y[i], p->logy);
-      if (!isfinite(x) || !isfinite(y)) continue;
-      bx[m] = x;
-      by[m] = y;
-      m++;
-    }
+    size_t m = p->logx ? 0 : decimate_series(se, p->logy, bx, by);
+    if (m == 0)
+      for (size_t i = 0; i < se->n; i++) {
+        double x = tr(se->x[i], p->logx), y = tr(se->y[i], p->logy);
+        if (!isfinite(x) || !isfinite(y)) continue;
+        bx[m] = x;
+        by[m] = y;
+        m++;
+      }
     plcol0((PLINT)(2 + s % 9));
     pllsty(se->style == 2 ? 2 : 1);
     plwidth(1.5);
