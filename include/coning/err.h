@@ -53,7 +53,9 @@ int coning_err_exit_status(int code);
 const char *coning_version(void);
 
 /* Call once at process start, before any threads: turns off GSL's aborting
- * error handler, so that every GSL status reaches the caller. */
+ * error handler, so that every GSL status reaches the caller, and sets
+ * OpenBLAS to one thread unless the environment names a count
+ * (coning_linalg_default_threads, coning/linalg.h). */
 void coning_init(void);
 
 #ifdef __cplusplus

@@ -29,6 +29,19 @@ int coning_eig_mass(size_t n, double *a, double *m, double *wr, double *wi,
 /* Keep OpenBLAS single-threaded inside (sweeps parallelise over cases). */
 void coning_linalg_single_thread(void);
 
+/* What coning_init() does: OpenBLAS to one thread, unless the environment
+ * names a count (OPENBLAS_NUM_THREADS or GOTO_NUM_THREADS), which stands.
+ * Measured (issue 15, 2-core machine): LAPACKE_dgeev with vectors on
+ * n = 50..1005 is no faster on 2 threads (0.77-0.94x below n = 1005,
+ * 1.07x wall at 1.6x the CPU at n = 1005: Hessenberg reduction and QR are
+ * mostly level-2 and serial), while the idle worker threads of a default
+ * start cost a single run 0.3-0.6x of its CPU time. So one thread at every
+ * size; the only state touched is OpenBLAS's own thread count, which is
+ * process-wide in OpenBLAS itself. */
+void coning_linalg_default_threads(void);
+/* OpenBLAS's thread count in effect. */
+int coning_linalg_threads(void);
+
 #ifdef __cplusplus
 }
 #endif

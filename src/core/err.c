@@ -4,6 +4,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "coning/err.h"
+#include "coning/linalg.h"
 
 #ifndef CONING_VERSION
 #define CONING_VERSION "0.0.0"
@@ -88,4 +89,6 @@ void coning_init(void)
   /* GSL's default handler aborts; "the recommended behavior for production
    * programs" is to turn it off and check every status. */
   gsl_set_error_handler_off();
+  /* OpenBLAS at one thread (linalg.h says why), unless the user asked */
+  coning_linalg_default_threads();
 }

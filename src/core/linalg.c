@@ -7,10 +7,30 @@
 /* OpenBLAS exports this; declared here to avoid depending on cblas.h's
  * flavour. Sweeps parallelise over cases, so BLAS stays on one thread. */
 extern void openblas_set_num_threads(int);
+extern int openblas_get_num_threads(void);
+/* OpenBLAS's pthread build exports this (its fork handler): it stops and
+ * joins the worker threads, which it starts at load time and which spin
+ * before they sleep. Weak: other BLAS builds need not have it. */
+extern int blas_thread_shutdown_(void) __attribute__((weak));
 
 void coning_linalg_single_thread(void)
 {
   openblas_set_num_threads(1);
+}
+
+int coning_linalg_threads(void)
+{
+  return openblas_get_num_threads();
+}
+
+void coning_linalg_default_threads(void)
+{
+  /* the user's explicit choice stands (OpenBLAS reads these two itself) */
+  if (getenv("OPENBLAS_NUM_THREADS") || getenv("GOTO_NUM_THREADS")) return;
+  openblas_set_num_threads(1);
+  /* the workers started at load are not needed at one thread: stop them
+   * (at one thread OpenBLAS never restarts them) */
+  if (blas_thread_shutdown_) blas_thread_shutdown_();
 }
 
 int coning_eig(size_t n, double *a, double *wr, double *wi, double *vr,
