@@ -96,6 +96,10 @@ foreach(src ${CONING_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
 endforeach()
+# The allocation counter interposes malloc and pthread_mutex_lock for the
+# shared libraries: its definitions must be in the dynamic symbol table.
+set_target_properties(rhs_alloc_test PROPERTIES ENABLE_EXPORTS ON)
+target_link_libraries(rhs_alloc_test PRIVATE ${CMAKE_DL_LIBS})
 # Shell-level tests (CLI end to end): tests/cli/*.sh
 file(GLOB CONING_SH_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
 foreach(src ${CONING_SH_TESTS})
