@@ -5,7 +5,7 @@
  *
  *   integ_bench DECK [--set key=value]... [--method M] [--reps N]
  *               [--final] [--dense-check] [--dump FILE]
- *               [--only samples|nosamples]
+ *               [--only samples|nosamples] [--export FILE]
  *
  * Prints one line per mode (with samples, without samples) with steps,
  * rejected steps, rhs evaluations per step and per sample, and the wall
@@ -21,8 +21,13 @@
 #include <string.h>
 #include <time.h>
 #include <gsl/gsl_errno.h>
+#include "coning/aec.h"
 #include "coning/coning.h"
+#include "coning/despin.h"
 #include "coning/dop853.h"
+#include "coning/flex.h"
+#include "coning/gyrostat.h"
+#include "coning/missile.h"
 
 static double now_s(void)
 {
@@ -51,6 +56,90 @@ static int cmp(const void *a, const void *b)
 {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
+}
+
+static void jarr(FILE *f, const char *key, const double *v, size_t n)
+{
+  fprintf(f, "\"%s\": [", key);
+  for (size_t i = 0; i < n; i++)
+    fprintf(f, "%s%.17g", i ? ", " : "", v[i]);
+  fprintf(f, "]");
+}
+
+/* The case for bench/speed_scipy.py: grid, tolerances, initial state and
+ * the derived constants its equations use (the same equations as the
+ * model file's rhs, written in Python). */
+static int export_case(const char *file, const coning_case *c,
+                       const coning_integ_opts *o, const double *y0)
+{
+  const coning_model *m = c->model;
+  FILE *f = fopen(file, "w");
+  if (!f) return 4;
+  fprintf(f,
+          "{\"model\": \"%s\", \"deck\": \"%s\", \"t_end\": %.17g, "
+          "\"dt_out\": %.17g, \"rtol\": %.17g, \"atol\": %.17g,\n",
+          m->name, coning_deck_file(c->deck), o->t_end, o->dt_out, o->rtol,
+          o->atol);
+  jarr(f, "y0", y0, m->dim(c->p));
+  fprintf(f, ",\n\"p\": {");
+  int ok = 1;
+  if (!strcmp(m->name, "gyrostat")) {
+    const coning_gyro_params *p = c->p;
+    fprintf(f, "\"nrot\": %zu, ", p->nrot);
+    jarr(f, "Jw", p->Jw, 9), fprintf(f, ", ");
+    jarr(f, "Jwinv", p->Jwinv, 9), fprintf(f, ", ");
+    jarr(f, "a", p->a, 3 * p->nrot), fprintf(f, ", ");
+    jarr(f, "g", p->g, p->nrot), fprintf(f, ", ");
+    jarr(f, "T", p->T, 3);
+  } else if (!strcmp(m->name, "despin_exact")) {
+    const coning_despin_params *p = c->p;
+    ok = p->torque == CONING_DESPIN_T_NONE;
+    fprintf(f,
+            "\"A\": %.17g, \"B\": %.17g, \"C\": %.17g, \"B1\": %.17g, "
+            "\"P\": %.17g, \"eps\": %.17g",
+            p->A, p->B, p->C, p->B1, p->P, p->eps);
+  } else if (!strcmp(m->name, "missile_6dof")) {
+    const coning_missile_params *p = c->p;
+    fprintf(f,
+            "\"m\": %.17g, \"I\": %.17g, \"I_x\": %.17g, \"La\": %.17g, "
+            "\"xs\": %.17g, \"y_cg\": %.17g, \"Cmq_s\": %.17g, "
+            "\"Cmad_s\": %.17g, \"Cnpa_s\": %.17g, \"omega2\": %.17g, "
+            "\"theta_T\": %.17g, \"Clp_s\": %.17g, \"p_ss\": %.17g, "
+            "\"roll_free\": %d",
+            p->m, p->I, p->I_x, p->La, p->xs, p->y_cg, p->Cmq_s, p->Cmad_s,
+            p->Cnpa_s, p->omega2, p->theta_T, p->Clp_s, p->p_ss, p->roll_free);
+  } else if (!strcmp(m->name, "flexible_dualspin")) {
+    const coning_flex_params *p = c->p;
+    /* unbalance forcing only (no jets, hold, external force or torque) */
+    ok = p->jet_force == 0 && !p->sampled && p->F_ext[0] == 0 &&
+         p->F_ext[1] == 0 && p->F_ext[2] == 0 && p->T_ext[0] == 0 &&
+         p->T_ext[1] == 0 && p->T_ext[2] == 0;
+    /* theta_1,2 are coordinates 1, 2 (flex_dualspin.c: X_TH = 1) */
+    fprintf(f,
+            "\"n\": %zu, \"nq\": %zu, \"th\": 1, \"Omega\": %.17g, "
+            "\"unbalance\": %.17g, \"unbalance_phase\": %.17g, ",
+            p->nsim, p->nq, p->Omega, p->unbalance, p->unbalance_phase);
+    jarr(f, "S", p->S, p->nsim * p->nsim), fprintf(f, ", ");
+    jarr(f, "aff", p->aff, p->nsim), fprintf(f, ", ");
+    jarr(f, "Ainv", p->Ainv, p->nq * p->nq);
+  } else if (!strcmp(m->name, "aec_bearing")) {
+    const coning_aec_params *p = c->p;
+    ok = p->stiffness == CONING_AEC_CUBIC && p->damper && !p->motor;
+    fprintf(f,
+            "\"c\": %.17g, \"rho_bar\": %.17g, \"k3\": %.17g, "
+            "\"cone0\": %.17g",
+            p->c, p->rho_bar, p->k3, p->cone0);
+  } else {
+    ok = 0;
+  }
+  fprintf(f, "}}\n");
+  fclose(f);
+  if (!ok)
+    fprintf(stderr,
+            "integ_bench: no scipy equations for %s with these "
+            "settings\n",
+            m->name);
+  return ok ? 0 : 2;
 }
 
 /* The model's rhs in GSL's signature, for the stepper used directly. */
@@ -137,7 +226,7 @@ int main(int argc, char **argv)
   }
   const char *deck = argv[1], *method = NULL;
   int reps = 5, final = 0, dcheck = 0;
-  const char *dump = NULL;
+  const char *dump = NULL, *xport = NULL;
   int only = -1; /* --only samples|nosamples: one mode (for callgrind) */
   coning_err err;
   coning_deck *d = NULL;
@@ -160,6 +249,8 @@ int main(int argc, char **argv)
       final = 1;
     } else if (!strcmp(argv[i], "--only") && i + 1 < argc) {
       only = !strcmp(argv[++i], "nosamples");
+    } else if (!strcmp(argv[i], "--export") && i + 1 < argc) {
+      xport = argv[++i];
     } else if (!strcmp(argv[i], "--dump") && i + 1 < argc) {
       dump = argv[++i];
     } else if (!strcmp(argv[i], "--dense-check")) {
@@ -195,6 +286,7 @@ int main(int argc, char **argv)
     return 2;
   }
   if (dcheck) return dense_check(&c, &o, y0) ? 3 : 0;
+  if (xport) return export_case(xport, &c, &o, y0);
   coning_integ *w = coning_integ_alloc(m, c.p, &o, &err);
   if (!w) {
     fprintf(stderr, "%s\n", err.msg);

@@ -145,16 +145,14 @@ static const struct {
     {"pam_slag", "examples/coning/pam_fig4.yaml", NULL},
 };
 
-/* Known to fail, and why (issue 15 names despin_exact; the fix, a solve
- * without BLAS for the small fixed size, is assigned after the
- * model-contract refactor). */
+/* Known to fail, and why (the fix, a solve without BLAS for the small
+ * fixed size as despin_exact's, is assigned after the model-contract
+ * refactor). */
 static const struct {
   const char *model, *why;
 } known[] = {
-    {"despin_exact", "3x3 mass-matrix solve through GSL's Cholesky, whose "
-                     "dtrsv (OpenBLAS) takes a buffer and a lock per call"},
-    {"despin_body", "4x4 mass-matrix solve through GSL's Cholesky (the "
-                    "same dtrsv buffer and lock)"},
+    {"despin_body", "4x4 mass-matrix solve through GSL's Cholesky, whose "
+                    "dtrsv (OpenBLAS) takes a buffer and a lock per call"},
 };
 
 static const char *known_why(const char *name)

@@ -349,14 +349,17 @@ int coning_despin_omega_chk(const coning_despin_params *p, const double y[],
   r[0] = y[CONING_DESPIN_H1] - Pa;
   r[1] = y[CONING_DESPIN_H2] + Pa * e * s;
   r[2] = y[CONING_DESPIN_H3] - Pa * e * c;
-  gsl_matrix_view L = gsl_matrix_view_array(l, 3, 3);
-  gsl_vector_view rv = gsl_vector_view_array(r, 3);
-  gsl_vector_view wv = gsl_vector_view_array(w, 3);
-  /* L is symmetric positive definite (derive() checks P^2/B1 < min(B,C)) */
-  int st = gsl_linalg_cholesky_decomp1(&L.matrix);
-  if (st == GSL_SUCCESS)
-    st = gsl_linalg_cholesky_solve(&L.matrix, &rv.vector, &wv.vector);
-  return st;
+  /* L is symmetric positive definite (derive() checks P^2/B1 < min(B,C))
+   * and block-diagonal, A and a 2x2 block: solved in closed form (no BLAS
+   * in the right-hand side: a library solve took a buffer and a lock per
+   * call, half the rhs's time; issue 15). det = (B - k s^2)(C - k c^2) -
+   * (k s c)^2 = BC - k (B c^2 + C s^2) > 0 with k < min(B, C). */
+  const double det = l[4] * l[8] - l[5] * l[7];
+  if (!(l[0] > 0 && l[4] > 0 && det > 0)) return GSL_EDOM;
+  w[0] = r[0] / l[0];
+  w[1] = (l[8] * r[1] - l[5] * r[2]) / det;
+  w[2] = (l[4] * r[2] - l[7] * r[1]) / det;
+  return GSL_SUCCESS;
 }
 
 void coning_despin_omega(const coning_despin_params *p, const double y[],
