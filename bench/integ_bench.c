@@ -5,7 +5,7 @@
  *
  *   integ_bench DECK [--set key=value]... [--method M] [--reps N]
  *               [--final] [--dense-check] [--dump FILE]
- *               [--only samples|nosamples] [--export FILE]
+ *               [--only samples|nosamples] [--export FILE] [--csv DIR]
  *
  * Prints one line per mode (with samples, without samples) with steps,
  * rejected steps, rhs evaluations per step and per sample, and the wall
@@ -14,7 +14,10 @@
  * method dop853, the interpolation error at every sample against one step
  * of the method from the same step start to the sample time, in units of
  * the local tolerance atol + rtol |y| (|y| the largest of the step's ends
- * and the sample); --dump writes the samples (t, y rows of float64). */
+ * and the sample); --dump writes the samples (t, y rows of float64);
+ * --export the case for bench/speed_scipy.py; --csv DIR times runs that
+ * write the outputs as simulate does into DIR/timeseries.csv, the writing
+ * (rows, flush, commit) on its own. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,6 +59,71 @@ static int cmp(const void *a, const void *b)
 {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
+}
+
+/* --csv: the model's outputs written as simulate writes them, the writing
+ * timed on its own */
+typedef struct {
+  const coning_case *c;
+  coning_csv *csv;
+  double *out, *row, t_csv;
+  coning_err *err;
+} csv_ctx;
+
+static int csv_sample(double t, const double y[], size_t dim, void *vc)
+{
+  csv_ctx *x = vc;
+  const coning_model *m = x->c->model;
+  (void)dim;
+  m->output(t, y, x->c->p, x->out);
+  x->row[0] = t;
+  for (size_t i = 0; i < m->noutputs; i++)
+    x->row[1 + i] = x->out[i] * m->outputs[i].scale;
+  const double t0 = now_s();
+  int rc = coning_csv_row(x->csv, x->row, x->err);
+  x->t_csv += now_s() - t0;
+  return rc ? -1 : 0;
+}
+
+static int csv_run(const coning_case *c, coning_integ *w, const double *y0,
+                   const char *dir, int reps, const char *name)
+{
+  const coning_model *m = c->model;
+  coning_err err;
+  coning_outdir *o = coning_outdir_alloc(dir, &err);
+  const size_t nc = 1 + m->noutputs;
+  const char *names[128], *units[128];
+  names[0] = "t", units[0] = "s";
+  for (size_t i = 0; i + 1 < nc && i < 127; i++) {
+    names[1 + i] = m->outputs[i].name;
+    units[1 + i] = m->outputs[i].disp && *m->outputs[i].disp
+                       ? m->outputs[i].disp
+                       : m->outputs[i].unit;
+  }
+  double *buf = malloc(2 * nc * sizeof *buf),
+         *tc = malloc(2 * reps * sizeof *tc);
+  csv_ctx x = {c, NULL, buf, buf + nc, 0, &err};
+  for (int r = 0; r < reps; r++) {
+    if (coning_csv_open(o, "timeseries.csv", nc, names, units, &x.csv, &err))
+      return 4;
+    x.t_csv = 0;
+    const double t0 = now_s();
+    if (coning_integ_run(w, y0, csv_sample, &x, NULL, NULL, &err)) return 3;
+    const double t1 = now_s();
+    if (coning_csv_commit(x.csv, &err)) return 4;
+    tc[r] = x.t_csv + now_s() - t1; /* rows + flush, fsync, rename */
+    tc[reps + r] = now_s() - t0;    /* the whole run */
+  }
+  qsort(tc, (size_t)reps, sizeof *tc, cmp);
+  qsort(tc + reps, (size_t)reps, sizeof *tc, cmp);
+  printf("coning %-26s csv write min %.6f med %.6f max %.6f of run med "
+         "%.6f (%.0f %%)\n",
+         name, tc[0], tc[reps / 2], tc[reps - 1], tc[reps + reps / 2],
+         100 * tc[reps / 2] / tc[reps + reps / 2]);
+  free(buf);
+  free(tc);
+  coning_outdir_free(o);
+  return 0;
 }
 
 static void jarr(FILE *f, const char *key, const double *v, size_t n)
@@ -226,7 +294,7 @@ int main(int argc, char **argv)
   }
   const char *deck = argv[1], *method = NULL;
   int reps = 5, final = 0, dcheck = 0;
-  const char *dump = NULL, *xport = NULL;
+  const char *dump = NULL, *xport = NULL, *csvdir = NULL;
   int only = -1; /* --only samples|nosamples: one mode (for callgrind) */
   coning_err err;
   coning_deck *d = NULL;
@@ -249,6 +317,8 @@ int main(int argc, char **argv)
       final = 1;
     } else if (!strcmp(argv[i], "--only") && i + 1 < argc) {
       only = !strcmp(argv[++i], "nosamples");
+    } else if (!strcmp(argv[i], "--csv") && i + 1 < argc) {
+      csvdir = argv[++i];
     } else if (!strcmp(argv[i], "--export") && i + 1 < argc) {
       xport = argv[++i];
     } else if (!strcmp(argv[i], "--dump") && i + 1 < argc) {
@@ -331,6 +401,7 @@ int main(int argc, char **argv)
   }
   printf("coning %-26s samples/nosamples (median) %.3f\n", b ? b + 1 : deck,
          tw[reps / 2] / tw[reps + reps / 2]);
+  if (csvdir && csv_run(&c, w, y0, csvdir, reps, b ? b + 1 : deck)) return 4;
   if (dump) { /* the last run's samples: rows of t, y (float64) */
     s.n = 0;
     coning_integ_run(w, y0, keep, &s, y1, NULL, &err);

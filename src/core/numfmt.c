@@ -122,7 +122,7 @@ size_t coning_fmt_g(char *buf, double v, int prec)
   int x;
   if (!digits((double)a, prec, &d, &x)) return fallback(buf, v, prec);
   if (d >= (int64_t)p10d[prec]) d /= 10, x++; /* 9.99..5 rounded up */
-  /* the prec digits of d, most significant first, two at a time */
+  /* the prec digits of d, most significant first */
   static const char pairs[] =
       "00010203040506070809101112131415161718192021222324"
       "25262728293031323334353637383940414243444546474849"
@@ -131,10 +131,16 @@ size_t coning_fmt_g(char *buf, double v, int prec)
   char dig[16];
   int i = prec - 1;
   uint64_t u = (uint64_t)d;
-  for (; i > 0; i -= 2, u /= 100) {
-    dig[i] = pairs[2 * (u % 100) + 1];
-    dig[i - 1] = pairs[2 * (u % 100)];
+  /* four digits per division of the dependent chain, two pairs each */
+  for (; i >= 3; i -= 4) {
+    const uint64_t q = u / 10000, r = u - q * 10000, r1 = r / 100;
+    const uint64_t r0 = r - r1 * 100;
+    u = q;
+    memcpy(dig + i - 1, pairs + 2 * r0, 2);
+    memcpy(dig + i - 3, pairs + 2 * r1, 2);
   }
+  for (; i > 0; i -= 2, u /= 100)
+    memcpy(dig + i - 1, pairs + 2 * (u % 100), 2);
   if (i == 0) dig[0] = (char)('0' + u % 10);
   int nd = prec; /* significant digits once trailing zeros are dropped */
   while (nd > 1 && dig[nd - 1] == '0')
