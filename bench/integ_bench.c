@@ -372,7 +372,7 @@ int main(int argc, char **argv)
   for (int r = 0; r < reps; r++)
     for (int mode = 0; mode < 2; mode++) {
       if (only >= 0 && mode != only) {
-        st[mode] = st[only], tw[mode * reps + r] = 1;
+        tw[mode * reps + r] = 1;
         continue;
       }
       s.n = 0;
@@ -385,6 +385,7 @@ int main(int argc, char **argv)
         return 3;
       }
     }
+  if (only >= 0) st[!only] = st[only]; /* the mode not run: a copy */
   const char *b = strrchr(deck, '/');
   for (int mode = 0; mode < 2; mode++) {
     double *v = tw + mode * reps;

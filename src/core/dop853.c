@@ -7,37 +7,53 @@
  *   err = |h| E5^2 / sqrt(E5^2 + 0.01 E3^2)
  * (E5, E3 the weighted norms of the two estimates), and the continuous
  * extension of Sect. II.6 of order 7 from 3 extra stages (c = 0.1, 0.2,
- * 7/9), written in Hairer's nested form
+ * 7/9), in Hairer's nested form
  *   y(t0 + s h) = r1 + s (r2 + (1-s) (r3 + s (r4 + (1-s) (r5 + s (r6 +
  *                 (1-s) (r7 + s r8))))))
- * The coefficients below are the published ones (the book's DOP853 tables,
- * as distributed with Hairer's dop853.f); tests/dop853_test.c checks them
- * against the order conditions and the convergence orders.
+ * (multiplied out per stage vector in coning_dop853_dense). The
+ * coefficients are the published ones (the book's DOP853 tables, as
+ * distributed with Hairer's dop853.f), compared digit by digit with the
+ * independent transcription in scipy (integrate/_ivp/dop853_coefficients.py);
+ * tests/dop853_test.c measures the orders of the step (8) and of the
+ * extension (7, local error h^8) on Kepler's problem.
  *
- * Why this and not the alternatives (issue 15, measured on the example
- * decks; numbers in the report of the branch that added this file):
+ * Why this and not the alternatives (issue 15, measured):
  * - GSL's rk8pd has no continuous extension: integrate.c filled every sample
- *   inside a step by a fresh 13-evaluation step from the step's start, so
- *   on the despin deck (dt_out 0.02 s) 84 % of all evaluations served
- *   samples. Here a step with samples costs 12 + 3 evaluations.
+ *   inside a step by a fresh step from the step's start, 13 evaluations a
+ *   sample; on the despin deck (dt_out 0.02 s) 84 % of the evaluations
+ *   served samples. Here a step with samples costs 12 + 3 evaluations.
  * - SUNDIALS ARKODE (Debian libsundials-dev 6.4) interpolates with Hermite
  *   or Lagrange polynomials of degree at most 5 (ARK_INTERP_MAX_DEGREE)
- *   built from stored values and derivatives: for an 8th-order step the
- *   interpolation error is O(h^6) against the step's O(h^9), i.e. not bounded
- *   below the tolerance unless the steps are shortened to the sample grid
- *   (which is what costs today). Its Debian package also pulls PETSc, hypre
- *   and MPI development packages into the build.
- * - A published dense output for rk8pd (Dormand, Lockyer, McGorrigan &
- *   Prince 1989) needs more extra stages than DOP853's 3.
+ *   from stored values and derivatives: for an 8th-order step that is an
+ *   O(h^6) interpolation error against the step's O(h^9), not bounded by
+ *   the tolerance unless the steps are cut to the sample grid (today's
+ *   cost). Its Debian package also pulls the PETSc, hypre and MPI
+ *   development packages into the build.
+ * - rk8pd's RK8(7)13M with a continuous extension from the literature
+ *   (Bogacki & Shampine 1990) would need its extra stages transcribed from
+ *   a paper at hand; DOP853's are in the book, and scipy uses the same.
+ *
+ * Interpolation error, measured with bench/integ_bench --dense-check (every
+ * sample against one step of the method from the same step start to the
+ * sample time, in units of the deck's atol + rtol |y|, the stepper at the
+ * deck's tolerance / 16 as integrate.c runs it): gyrostat worst 0.05,
+ * missile_6dof 0.50, flexible jets 0.51, Kepler (the test) 0.56; despin
+ * 1.85 at 8 of 15000 samples, the flexible unbalance deck 6.7 at 4 of
+ * 3000 (components near zero, where atol rules). At Hairer's tolerance
+ * itself (no factor) it is 0.9-14 x tol: the factor integrate.c applies
+ * for accuracy (see there) is what brings it below.
  *
  * Step-size control: Hairer's controller, h_new = h / fac with
  *   fac = clamp(err^(1/8 - 0.2 beta) / err_prev^beta / safe, 1/6, 3),
- * which for beta > 0 is the PI controller of Gustafsson in Hairer's
- * parameterisation (Solving ODEs II, Sect. IV.2; "Lund stabilisation" in
- * dop853.f); no growth directly after a rejection. The weighted error norm
- * is the largest component by default, as GSL's standard control, so that
- * a deck's rtol/atol mean what they meant with rk8pd (Hairer's RMS norm
- * is available). */
+ * for beta > 0 the PI controller of Gustafsson in Hairer's form (Solving
+ * ODEs II, Sect. IV.2; "Lund stabilisation" in dop853.f); no growth
+ * directly after a rejection. beta = 0.04 (measured on the despin,
+ * missile_6dof, gyrostat and AE-C decks: rejected steps 18 -> 10 % on
+ * despin, 7 -> 2 % on missile_6dof, for 1 % more rhs evaluations in all
+ * than beta = 0; rk8pd under GSL's standard control rejected 24 and 11 %).
+ * The weighted error norm is the largest component by default, as GSL's
+ * standard control, so that tolerances stay per component (Hairer's RMS
+ * norm is available). */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
