@@ -6,7 +6,9 @@
  * executable's definitions come first in the dynamic symbol lookup of
  * every shared library: libconing, GSL, OpenBLAS, libm) and counts calls
  * made while a right-hand side runs. Under AddressSanitizer, which owns
- * malloc, allocations are counted through its allocator hooks instead.
+ * malloc, allocations are counted through its allocator hooks instead (and
+ * the shared libraries' mutex calls are not seen: the plain build is the
+ * one that checks locks).
  * After one uncounted call (a library may set itself up on first use),
  * each model's rhs is called at its initial state, at a later time and at
  * a perturbed state; then a short integration with the default method
@@ -40,7 +42,11 @@ static volatile int counting;
 static volatile unsigned long nalloc, nlock;
 
 #ifdef HAVE_ASAN
-#include <sanitizer/allocator_interface.h>
+/* the sanitizer runtime's hook (sanitizer/allocator_interface.h, which GCC
+ * does not install) */
+int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void *, size_t),
+    void (*free_hook)(const volatile void *));
 static void on_malloc(const volatile void *p, size_t n)
 {
   (void)p, (void)n;
@@ -286,12 +292,17 @@ int main(void)
     const char *why = known_why(m->name);
     printf("%-26s rhs: %lu allocations, %lu locks in 10 calls%s%s\n", m->name,
            na, nl, why ? "  (known: " : "", why ? why : "");
-    if (why)
-      CHECK(na + nl > 0,
-            "%s: now allocation- and lock-free: remove it from KNOWN", m->name);
-    else
+    if (!why) {
       CHECK(na == 0 && nl == 0, "%s: rhs allocates (%lu) or locks (%lu)",
             m->name, na, nl);
+    } else {
+#ifndef HAVE_ASAN
+      /* (under ASan the libraries' locks bypass the interposer -- measured:
+       * a known locker shows none there -- so the plain build checks this) */
+      CHECK(na + nl > 0,
+            "%s: now allocation- and lock-free: remove it from KNOWN", m->name);
+#endif
+    }
   }
   CHECK(nmodels >= 18, "only %zu models with a rhs", nmodels);
   unsigned long na = 0, nl = 0;
