@@ -7,7 +7,10 @@
 #
 #   bench/run_speed.sh [build dir]
 #   env: REPS (coning repetitions, 9), SCIPY_REPS (3), CLI_REPS (5),
-#        CALLGRIND (1: count instructions of the coning side; 0: skip)
+#        CALLGRIND (1: count instructions of the coning side; 0: skip),
+#        CALLGRIND_SCIPY (1: also of the scipy side, by difference of a run
+#        and a set-up-only run of the Python process; slow: minutes; the
+#        AE-C hour is skipped)
 #
 # Per deck: wall time min/median/max of each side, the speed-up of the
 # medians (and its range, scipy min / coning max .. scipy max / coning min),
@@ -23,6 +26,7 @@ REPS=${REPS:-9}
 SCIPY_REPS=${SCIPY_REPS:-3}
 CLI_REPS=${CLI_REPS:-5}
 CALLGRIND=${CALLGRIND:-1}
+CALLGRIND_SCIPY=${CALLGRIND_SCIPY:-0}
 PY=/usr/bin/python3
 cmake --build "$B" --target integ_bench coning_cli >/dev/null
 T=$(mktemp -d)
@@ -62,6 +66,15 @@ for d in $DECKS; do
       --only samples 2>&1 | awk '/Collected/ {print $4}')
   fi
   echo "$ir" >"$T/$n.ir"
+  irs=-
+  if [ "$CALLGRIND_SCIPY" = 1 ] && [ "$n" != aec_table1 ]; then
+    a=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null $PY \
+      bench/speed_scipy.py "$T/$n.json" 1 2>&1 | awk '/Collected/ {print $4}')
+    z=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null $PY \
+      bench/speed_scipy.py "$T/$n.json" 0 2>&1 | awk '/Collected/ {print $4}')
+    irs=$((a - z))
+  fi
+  echo "$irs" >"$T/$n.irs"
 done
 
 $PY - "$T" $DECKS <<'EOF'
@@ -77,9 +90,9 @@ def final(lines):
 hdr = ("deck", "method", "coning s min/med/max", "scipy s min/med/max",
        "x med (min) [range]", "rhs/step", "rhs/sample", "smp/no",
        "csv s (% cli)", "cli s min/med/max", "cli x", "Ir coning",
-       "final")
-print("%-23s %-6s %-26s %-23s %-24s %-11s %-12s %-6s %-15s %-20s %-6s %-9s %s"
-      % hdr)
+       "Ir x", "final")
+print("%-23s %-6s %-26s %-23s %-24s %-11s %-12s %-6s %-15s %-20s %-6s %-9s "
+      "%-6s %s" % hdr)
 print("%-23s %-6s %-26s %-23s %-24s %-11s %-12s" % (
     "", "", "", "", "", "coning|sci", "coning|sci"))
 for d in decks:
@@ -93,6 +106,9 @@ for d in decks:
     csv_med = float(csv[csv.index("med") + 1])
     cli = sorted(float(x) for x in open("%s/%s.cli" % (T, n)).read().split())
     ir = open("%s/%s.ir" % (T, n)).read().strip()
+    irs = open("%s/%s.irs" % (T, n)).read().strip()
+    irx = ("%.0f" % (int(irs) / int(ir)) if irs not in ("-", "")
+           and ir not in ("-", "") else "-")
     cmin, cmed, cmax = float(c["min"]), float(c["med"]), float(c["max"])
     smin, smed, smax = float(s["min"]), float(s["med"]), float(s["max"])
     yc, ys = final(cl), final(sl)
@@ -104,11 +120,13 @@ for d in decks:
     clmed = cli[len(cli) // 2]
     cx = smed / clmed
     print("%-23s %-6s %8.5f %8.5f %8.5f %7.4f %7.4f %7.4f %5.0f (%4.0f) [%4.0f-%4.0f] "
-          "%5s|%-5s %5s|%-6s %-6s %6.4f (%3.0f%%) %6.3f %6.3f %6.3f %-6s %-9s %.0e"
+          "%5s|%-5s %5s|%-6s %-6s %6.4f (%3.0f%%) %6.3f %6.3f %6.3f %-6s %-9s "
+          "%-6s %.0e"
           % (n[:23], cl[0].split()[2], cmin, cmed, cmax, smin, smed, smax,
              smed / cmed, smin / cmin, smin / cmax, smax / cmin,
              c["rhs/step"], s["rhs/step"], c["rhs/sample"], s["rhs/sample"],
              ratio, csv_med, 100 * csv_med / clmed, cli[0], clmed, cli[-1],
              ("%.0f" if cx >= 10 else "%.2f") % cx,
-             "%.3gM" % (int(ir) / 1e6) if ir not in ("-", "") else "-", fd))
+             "%.3gM" % (int(ir) / 1e6) if ir not in ("-", "") else "-", irx,
+             fd))
 EOF

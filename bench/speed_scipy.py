@@ -13,7 +13,8 @@ missile_6dof.c, flex_dualspin.c; AE-C as bench/aec_scipy.py, seed 000 Eqs.
 
 Usage: speed_scipy.py CASE.json [reps]
 Prints steps, rhs evaluations per step and per sample, wall time
-min/median/max over the repetitions, and the final state."""
+min/median/max over the repetitions, and the final state. reps 0: set up
+only (imports, case, equations), for instruction counts by difference."""
 import json
 import math
 import sys
@@ -198,6 +199,9 @@ def main():
     grid = dt * np.arange(int(math.floor(T / dt + 1e-9)) + 1)
     if grid[-1] < T - 1e-12 * max(T, 1):
         grid = np.append(grid, T)
+    if reps == 0:
+        f(0.0, y0)
+        return
     walls = []
     for _ in range(reps):
         CountedDOP853.steps = 0
