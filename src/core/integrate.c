@@ -145,6 +145,39 @@ void coning_integ_free(coning_integ *w)
   free(w);
 }
 
+/* The stepper of method me for w (w->o, w->dim, w->sys set). */
+static int stepper_alloc(coning_integ *w, const method *me, double h0,
+                         coning_err *err)
+{
+  const coning_integ_opts *o = &w->o;
+  if (!me->type) {
+    coning_dop853_opts dopts;
+    coning_dop853_opts_default(&dopts);
+    /* GSL's rk8pd control holds the embedded 7th-order solution's error
+     * below rtol/atol while the 8th-order one is kept, so a deck's
+     * tolerance bought more accuracy than DOP853's estimate (that of the
+     * 8th-order step) does. DOP853 runs at the deck's tolerances /
+     * DOP853_TOL_SCALE: its final states are then at least as accurate as
+     * rk8pd's at the deck's own rtol/atol on 39 of the 41 example decks
+     * that integrate (bench/accuracy.sh), and the continuous extension's
+     * interpolation error stays below the deck's tolerance but at 12 of
+     * 29 000 samples measured (bench/integ_bench --dense-check;
+     * docs/integration.md). Floored at 20 epsilon: tighter is round-off. */
+    dopts.rtol = fmax(o->rtol / DOP853_TOL_SCALE, 20 * DBL_EPSILON);
+    dopts.atol = o->atol / DOP853_TOL_SCALE;
+    dopts.hmax = o->hmax > 0 && isfinite(o->hmax) ? o->hmax : 0.0;
+    return (w->dp = coning_dop853_alloc(w->dim, &dopts, err)) ? CONING_OK
+                                                              : err->code;
+  }
+  w->drv = gsl_odeiv2_driver_alloc_standard_new(&w->sys, *me->type, h0, o->atol,
+                                                o->rtol, 1.0, 0.0);
+  if (w->drv && w->explicit_rk)
+    w->s_out = gsl_odeiv2_step_alloc(*me->type, w->dim);
+  if (!w->drv || (w->explicit_rk && !w->s_out))
+    return coning_errf(err, CONING_ENOMEM, "integration: out of memory");
+  return CONING_OK;
+}
+
 coning_integ *coning_integ_alloc(const coning_model *m, void *p,
                                  const coning_integ_opts *o, coning_err *err)
 {
@@ -193,33 +226,10 @@ coning_integ *coning_integ_alloc(const coning_model *m, void *p,
   double span = o->t_end - o->t0;
   double h0 = o->h0 > 0 ? o->h0 : fmin(1e-3, 1e-6 * span);
   if (o->hmax > 0 && h0 > o->hmax) h0 = o->hmax;
-  if (!me->type) {
-    coning_dop853_opts dopts;
-    coning_dop853_opts_default(&dopts);
-    /* GSL's rk8pd control holds the embedded 7th-order solution's error
-     * below rtol/atol while the 8th-order one is kept, so a deck's
-     * tolerance bought more accuracy than DOP853's estimate (which is
-     * that of the 8th-order step) does. DOP853 runs at the deck's
-     * tolerances / DOP853_TOL_SCALE: measured on the gyrostat, despin,
-     * missile_6dof and flexible decks, its final states are then at least
-     * as accurate as rk8pd's at the deck's own rtol/atol, and the
-     * continuous extension's interpolation error stays below the deck's
-     * tolerance (bench/integ_bench --dense-check). Floored at 20 epsilon:
-     * tighter is round-off. */
-    dopts.rtol = fmax(o->rtol / DOP853_TOL_SCALE, 20 * DBL_EPSILON);
-    dopts.atol = o->atol / DOP853_TOL_SCALE;
-    dopts.hmax = o->hmax > 0 && isfinite(o->hmax) ? o->hmax : 0.0;
-    if (!(w->dp = coning_dop853_alloc(w->dim, &dopts, err))) {
-      coning_integ_free(w);
-      return NULL;
-    }
-    return w;
+  if (stepper_alloc(w, me, h0, err)) {
+    coning_integ_free(w);
+    return NULL;
   }
-  w->drv = gsl_odeiv2_driver_alloc_standard_new(&w->sys, *me->type, h0, o->atol,
-                                                o->rtol, 1.0, 0.0);
-  if (!w->drv) goto nomem;
-  if (w->explicit_rk && !(w->s_out = gsl_odeiv2_step_alloc(*me->type, w->dim)))
-    goto nomem;
   return w;
 nomem:
   coning_integ_free(w);
