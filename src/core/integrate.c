@@ -158,8 +158,8 @@ static int stepper_alloc(coning_integ *w, const method *me, double h0,
      * tolerance bought more accuracy than DOP853's estimate (that of the
      * 8th-order step) does. DOP853 runs at the deck's tolerances /
      * DOP853_TOL_SCALE: its final states are then at least as accurate as
-     * rk8pd's at the deck's own rtol/atol on 39 of the 41 example decks
-     * that integrate (bench/accuracy.sh), and the continuous extension's
+     * rk8pd's at the deck's own rtol/atol on 36 of the 38 example decks
+     * that use it (bench/accuracy.sh), and the continuous extension's
      * interpolation error stays below the deck's tolerance but at 12 of
      * 29 000 samples measured (bench/integ_bench --dense-check;
      * docs/integration.md). Floored at 20 epsilon: tighter is round-off. */
