@@ -37,14 +37,18 @@ if(CONING_WITH_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 
-# Sources are globbed per directory so that a new model or analysis is one
-# file (plus one registry line and one test).
-file(GLOB CONING_LIB_SRC CONFIGURE_DEPENDS
-     src/core/*.c src/models/*.c src/analysis/*.c)
+# Sources are globbed per layer (core, models, analysis, run; a folder per
+# model family below them) so that a new model or analysis is one file
+# (plus one registry line and one test).
+file(GLOB_RECURSE CONING_LIB_SRC CONFIGURE_DEPENDS
+     src/core/*.c src/models/*.c src/analysis/*.c src/run/*.c)
 add_library(coning ${CONING_LIB_SRC})
 # The stepper's stage and interpolation loops over the state vector: -O3
 # vectorises them (measured: see src/core/dop853.c).
 set_source_files_properties(src/core/dop853.c PROPERTIES COMPILE_OPTIONS -O3)
+# The object files, for the layering test (tests/cli/layers.sh).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/coning_objects.txt
+     CONTENT "$<JOIN:$<TARGET_OBJECTS:coning>,\n>\n")
 target_include_directories(coning PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>
@@ -70,6 +74,10 @@ if(CONING_WITH_MPI AND MPI_C_FOUND)
 endif()
 
 include(GNUInstallDirs)
+# the installed command finds the installed library wherever the prefix is
+# (cmake strips the build-tree run path on install)
+set_target_properties(coning_cli PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS coning coning_cli EXPORT coningTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -85,7 +93,8 @@ file(GLOB CONING_TESTS CONFIGURE_DEPENDS tests/*_test.c)
 foreach(src ${CONING_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE coning PkgConfig::LAPACKE)
+  target_link_libraries(${name} PRIVATE coning PkgConfig::LAPACKE
+                        PkgConfig::PLPLOT)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
                              ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE
@@ -118,4 +127,6 @@ foreach(src ${CONING_BENCH})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE coning OpenMP::OpenMP_C)
+  target_compile_definitions(${name} PRIVATE
+    CONING_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()

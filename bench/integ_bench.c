@@ -31,6 +31,7 @@
 #include "coning/flex.h"
 #include "coning/gyrostat.h"
 #include "coning/missile.h"
+#include "coning/run.h"
 
 static double now_s(void)
 {
@@ -68,6 +69,7 @@ typedef struct {
   coning_csv *csv;
   double *out, *row, t_csv;
   coning_err *err;
+  void *ws; /* the integrator's model workspace */
 } csv_ctx;
 
 static int csv_sample(double t, const double y[], size_t dim, void *vc)
@@ -75,7 +77,7 @@ static int csv_sample(double t, const double y[], size_t dim, void *vc)
   csv_ctx *x = vc;
   const coning_model *m = x->c->model;
   (void)dim;
-  m->output(t, y, x->c->p, x->out);
+  m->output(t, y, x->c->p, x->ws, x->out);
   x->row[0] = t;
   for (size_t i = 0; i < m->noutputs; i++)
     x->row[1 + i] = x->out[i] * m->outputs[i].scale;
@@ -102,7 +104,7 @@ static int csv_run(const coning_case *c, coning_integ *w, const double *y0,
   }
   double *buf = malloc(2 * nc * sizeof *buf),
          *tc = malloc(2 * reps * sizeof *tc);
-  csv_ctx x = {c, NULL, buf, buf + nc, 0, &err};
+  csv_ctx x = {c, NULL, buf, buf + nc, 0, &err, coning_integ_ws(w)};
   for (int r = 0; r < reps; r++) {
     if (coning_csv_open(o, "timeseries.csv", nc, names, units, &x.csv, &err))
       return 4;
@@ -141,6 +143,12 @@ static int export_case(const char *file, const coning_case *c,
                        const coning_integ_opts *o, const double *y0)
 {
   const coning_model *m = c->model;
+  coning_err err;
+  void *ws = NULL;
+  if (coning_model_ws_alloc(m, c->p, &ws, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
   FILE *f = fopen(file, "w");
   if (!f) return 4;
   fprintf(f,
@@ -148,7 +156,7 @@ static int export_case(const char *file, const coning_case *c,
           "\"dt_out\": %.17g, \"rtol\": %.17g, \"atol\": %.17g,\n",
           m->name, coning_deck_file(c->deck), o->t_end, o->dt_out, o->rtol,
           o->atol);
-  jarr(f, "y0", y0, m->dim(c->p));
+  jarr(f, "y0", y0, coning_model_dim(m, c->p));
   fprintf(f, ",\n\"p\": {");
   int ok = 1;
   if (!strcmp(m->name, "gyrostat")) {
@@ -178,6 +186,7 @@ static int export_case(const char *file, const coning_case *c,
             p->Cnpa_s, p->omega2, p->theta_T, p->Clp_s, p->p_ss, p->roll_free);
   } else if (!strcmp(m->name, "flexible_dualspin")) {
     const coning_flex_params *p = c->p;
+    const coning_flex_sys *sy = ws; /* the assembled system of Eq. (2) */
     /* unbalance forcing only (no jets, hold, external force or torque) */
     ok = p->jet_force == 0 && !p->sampled && p->F_ext[0] == 0 &&
          p->F_ext[1] == 0 && p->F_ext[2] == 0 && p->T_ext[0] == 0 &&
@@ -187,9 +196,9 @@ static int export_case(const char *file, const coning_case *c,
             "\"n\": %zu, \"nq\": %zu, \"th\": 1, \"Omega\": %.17g, "
             "\"unbalance\": %.17g, \"unbalance_phase\": %.17g, ",
             p->nsim, p->nq, p->Omega, p->unbalance, p->unbalance_phase);
-    jarr(f, "S", p->S, p->nsim * p->nsim), fprintf(f, ", ");
-    jarr(f, "aff", p->aff, p->nsim), fprintf(f, ", ");
-    jarr(f, "Ainv", p->Ainv, p->nq * p->nq);
+    jarr(f, "S", sy->S, p->nsim * p->nsim), fprintf(f, ", ");
+    jarr(f, "aff", sy->aff, p->nsim), fprintf(f, ", ");
+    jarr(f, "Ainv", sy->Ainv, p->nq * p->nq);
   } else if (!strcmp(m->name, "aec_bearing")) {
     const coning_aec_params *p = c->p;
     ok = p->stiffness == CONING_AEC_CUBIC && p->damper && !p->motor;
@@ -202,6 +211,7 @@ static int export_case(const char *file, const coning_case *c,
   }
   fprintf(f, "}}\n");
   fclose(f);
+  coning_model_ws_free(m, ws);
   if (!ok)
     fprintf(stderr,
             "integ_bench: no scipy equations for %s with these "
@@ -211,10 +221,15 @@ static int export_case(const char *file, const coning_case *c,
 }
 
 /* The model's rhs in GSL's signature, for the stepper used directly. */
+typedef struct {
+  const coning_case *c;
+  void *ws;
+} rhs_ctx;
+
 static int model_rhs(double t, const double y[], double f[], void *vc)
 {
-  const coning_case *c = vc;
-  return c->model->rhs(t, y, f, c->p);
+  const rhs_ctx *x = vc;
+  return x->c->model->rhs(t, y, f, x->c->p, x->ws);
 }
 
 /* |a - b| in units of the step's own error weights, atol + rtol max(|y0|,
@@ -234,13 +249,19 @@ static double wdiff(const double *a, const double *b, const double *y0,
 static int dense_check(const coning_case *c, const coning_integ_opts *o,
                        const double *y0)
 {
-  const size_t n = c->model->dim(c->p);
+  const size_t n = coning_model_dim(c->model, c->p);
+  coning_err err;
+  rhs_ctx x = {c, NULL};
+  if (coning_model_ws_alloc(c->model, c->p, &x.ws, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
+  coning_model_ws_reset(c->model, c->p, x.ws, o->t0);
   coning_dop853_opts d;
   coning_dop853_opts_default(&d);
   d.rtol = o->rtol, d.atol = o->atol, d.hmax = o->hmax;
   /* as coning_integ runs it (integrate.c: DOP853_TOL_SCALE) */
   d.rtol = o->rtol / 16.0, d.atol = o->atol / 16.0;
-  coning_err err;
   coning_dop853 *s = coning_dop853_alloc(n, &d, &err);
   d.rtol = d.atol = 1e3, d.hmax = 0; /* one unchecked step */
   coning_dop853 *q = coning_dop853_alloc(n, &d, &err);
@@ -255,22 +276,21 @@ static int dense_check(const coning_case *c, const coning_integ_opts *o,
     memcpy(ys, y, n * sizeof *y);
     double target = o->t_end;
     if (c->model->next_event)
-      target = fmin(target, c->model->next_event(c->p, t));
-    if ((rc = coning_dop853_apply(s, model_rhs, (void *)c, &t, target, &h, y)))
-      break;
+      target = fmin(target, c->model->next_event(c->p, x.ws, t));
+    if ((rc = coning_dop853_apply(s, model_rhs, &x, &t, target, &h, y))) break;
     for (; o->t0 + k * o->dt_out <= t; k++) {
       const double ts = o->t0 + k * o->dt_out;
-      coning_dop853_dense(s, model_rhs, (void *)c, ts, yd);
+      coning_dop853_dense(s, model_rhs, &x, ts, yd);
       double tq = t_start, hq = ts - t_start;
       memcpy(yq, ys, n * sizeof *y);
       coning_dop853_reset(q);
-      if (hq > 0)
-        coning_dop853_apply(q, model_rhs, (void *)c, &tq, ts, &hq, yq);
+      if (hq > 0) coning_dop853_apply(q, model_rhs, &x, &tq, ts, &hq, yq);
       const double w = wdiff(yd, yq, ys, y, n, o->rtol, o->atol);
       worst = fmax(worst, w), sum += w, ns++, over += w > 1.0;
     }
     if (c->model->next_event && t >= target && target < o->t_end) {
-      if (c->model->apply_event && c->model->apply_event(c->p, t, y, &err))
+      if (c->model->apply_event &&
+          c->model->apply_event(c->p, x.ws, t, y, &err))
         break;
       coning_dop853_reset(s);
     }
@@ -281,6 +301,7 @@ static int dense_check(const coning_case *c, const coning_integ_opts *o,
   free(y);
   coning_dop853_free(q);
   coning_dop853_free(s);
+  coning_model_ws_free(c->model, x.ws);
   return rc;
 }
 
@@ -349,7 +370,7 @@ int main(int argc, char **argv)
   coning_run_settings_opts(
       (const coning_run_settings *)((const char *)c.s + qm->offset), &o);
   if (method) o.method = method;
-  const size_t dim = m->dim(c.p);
+  const size_t dim = coning_model_dim(m, c.p);
   double *y0 = malloc(2 * dim * sizeof *y0), *y1 = y0 + dim;
   if (m->init(c.p, y0, &err)) {
     fprintf(stderr, "%s\n", err.msg);

@@ -1,7 +1,7 @@
 /* tests/aec_cone_sweep_test.c -- the AE-C coning rate by simulation
- * (src/analysis/aec_cone_sweep.c, seed 000 Fig. 7): the rate estimator
- * against eigenvalues, theta_T/theta_E against the theory and against long
- * runs, thread invariance, the (c, rho-bar) root search, robustness to the
+ * (src/analysis/aec/aec_sim.c, cone_sweep.c, seed 000 Fig. 7): the rate
+ * estimator against eigenvalues, theta_T/theta_E against the theory and
+ * against long runs, thread invariance, the (c, rho-bar) root search, robustness to the
  * starting interface state, and the analysis's input checks. */
 #include <math.h>
 #include <stdio.h>
@@ -13,6 +13,7 @@
 #include "check.h"
 #include "coning/aec_theory.h"
 #include "coning/coning.h"
+#include "coning/aec_sim.h"
 #include "coning/sweep.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -40,9 +41,9 @@ static int coning_eigenvalue(coning_aec_params *p, double *re, double *im)
   for (int j = 0; j < N; j++) {
     const double h = 1e-6;
     y[j] = h;
-    coning_model_aec_bearing.rhs(0, y, f1, p);
+    coning_model_aec_bearing.rhs(0, y, f1, p, NULL); /* linear: no spline */
     y[j] = -h;
-    coning_model_aec_bearing.rhs(0, y, f2, p);
+    coning_model_aec_bearing.rhs(0, y, f2, p, NULL);
     y[j] = 0;
     for (int i = 0; i < N; i++)
       A[i * N + j] = (f1[i] - f2[i]) / (2 * h);

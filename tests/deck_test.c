@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include "check.h"
 #include "util.h"
+#include "coning/gyrostat.h"
 
 static void test_units(void)
 {
@@ -137,6 +138,34 @@ static void test_set(void)
   CHECK(strstr(t.err.msg, "set.yaml:--set: parameters.J11:"), "msg %s",
         t.err.msg);
   CHECK(coning_deck_set(t.d, "no_equals_sign", &t.err) == CONING_EINPUT, "set");
+  coning_case_release(&t.c);
+  /* a value in brackets is a list (issue 9: list-valued keys could not be
+   * set); each item may carry its unit, and is reported at "--set" */
+  CHECK_OK(coning_deck_set(t.d, "parameters.J11=2.385", &t.err), &t.err);
+  CHECK_OK(coning_deck_set(t.d, "parameters.cone_axis=[1, 0, 0]", &t.err),
+           &t.err);
+  CHECK_OK(coning_deck_set(t.d, "initial.w=[0.3, \"2 rad/s\", 0]", &t.err),
+           &t.err);
+  CHECK(coning_case_setup(&t.c, t.d, t.u, &t.err) == 0, "list --set: %s",
+        t.err.msg);
+  if (t.c.p) {
+    const coning_gyro_params *g = t.c.p;
+    CHECK(g->ne == 3 && g->e[0] == 1 && g->e[1] == 0 && g->e[2] == 0,
+          "cone_axis: %zu values", g->ne);
+    CHECK(g->nw0 == 3 && g->w0[1] == 2.0, "w: %zu values, w2 %g", g->nw0,
+          g->w0[1]);
+  }
+  coning_case_release(&t.c);
+  CHECK_OK(coning_deck_set(t.d, "initial.w=[0.3, fast, 0]", &t.err), &t.err);
+  CHECK(coning_case_setup(&t.c, t.d, t.u, &t.err) == CONING_EINPUT &&
+            strstr(t.err.msg, "set.yaml:--set: initial.w[1]: expected a "
+                              "number"),
+        "bad list item: %s", t.err.msg);
+  CHECK(coning_deck_set(t.d, "initial.w=[0.3, 0", &t.err) == CONING_EINPUT &&
+            strstr(t.err.msg, "--set initial.w"),
+        "malformed list: %s", t.err.msg);
+  CHECK_OK(coning_deck_set(t.d, "initial.w=[0.3, 0, 1.1]", &t.err), &t.err);
+  CHECK_OK(coning_deck_set(t.d, "parameters.J11=-3", &t.err), &t.err);
   /* a clone is independent of its source */
   coning_deck *c2;
   CHECK_OK(coning_deck_clone(&c2, t.d, &t.err), &t.err);
@@ -237,20 +266,24 @@ static void test_yaml(void)
 static void test_paths(void)
 {
   typedef struct {
-    char a[64], b[64], c[64], e[64];
+    char a[64], b[64], c[64], e[64], f[64];
   } S;
   static const coning_param tab[] = {
-      {"a", "1", CONING_STR, CONING_SEC_PARAM, offsetof(S, a), NAN, 0, 0,
-       CONING_F_PATH, NULL, 64, 0, "file"},
-      {"b", "1", CONING_STR, CONING_SEC_PARAM, offsetof(S, b), NAN, 0, 0,
-       CONING_F_PATH, NULL, 64, 0, "file"},
-      {"c", "1", CONING_STR, CONING_SEC_PARAM, offsetof(S, c), NAN, 0, 0,
-       CONING_F_PATH, NULL, 64, 0, "file"},
-      {"e", "1", CONING_STR, CONING_SEC_PARAM, offsetof(S, e), NAN, 0, 0, 0,
-       NULL, 64, 0, "a label, not a file"},
+      CONING_PARAM_STR(CONING_SEC_PARAM, S, a, "a", CONING_F_PATH, NULL,
+                       "file"),
+      CONING_PARAM_STR(CONING_SEC_PARAM, S, b, "b", CONING_F_PATH, NULL,
+                       "file"),
+      CONING_PARAM_STR(CONING_SEC_PARAM, S, c, "c", CONING_F_PATH, NULL,
+                       "file"),
+      CONING_PARAM_STR(CONING_SEC_PARAM, S, e, "e", 0, NULL,
+                       "a label, not a file"),
+      /* a file name whose table lists words that are not files (issue 9:
+       * "appendage: none" was read as the file decks/sub/none) */
+      CONING_PARAM_STR(CONING_SEC_PARAM, S, f, "f", CONING_F_PATH, "none|off",
+                       "file, or none"),
   };
   static const char *text = "parameters: {a: m.yaml, b: builtin:baseline, c: "
-                            "/abs/m.yaml, e: x.yaml}\n";
+                            "/abs/m.yaml, e: x.yaml, f: none}\n";
   coning_err err = {0};
   coning_units *u = coning_units_alloc(&err);
   coning_deck *d = NULL;
@@ -260,19 +293,40 @@ static void test_paths(void)
   S s;
   memset(&s, 0, sizeof s);
   const coning_node *m = coning_deck_get(d, "parameters");
-  CHECK_OK(coning_deck_bind(d, m, "parameters", tab, 4, CONING_SEC_PARAM, u, &s,
+  CHECK_OK(coning_deck_bind(d, m, "parameters", tab, 5, CONING_SEC_PARAM, u, &s,
                             &err),
            &err);
   CHECK(!strcmp(s.a, "decks/sub/m.yaml"), "a = %s", s.a);
   CHECK(!strcmp(s.b, "builtin:baseline"), "b = %s", s.b);
   CHECK(!strcmp(s.c, "/abs/m.yaml"), "c = %s", s.c);
   CHECK(!strcmp(s.e, "x.yaml"), "e = %s", s.e);
+  CHECK(!strcmp(s.f, "none"), "f = %s (a word of the table, not a file)", s.f);
+  CHECK_OK(coning_deck_set(d, "parameters.f=off.yaml", &err), &err);
   CHECK_OK(coning_deck_set(d, "parameters.a=here.yaml", &err), &err);
   m = coning_deck_get(d, "parameters");
-  CHECK_OK(coning_deck_bind(d, m, "parameters", tab, 4, CONING_SEC_PARAM, u, &s,
+  CHECK_OK(coning_deck_bind(d, m, "parameters", tab, 5, CONING_SEC_PARAM, u, &s,
                             &err),
            &err);
+  CHECK(!strcmp(s.f, "off.yaml"), "f = %s (a file, not the word)", s.f);
   CHECK(!strcmp(s.a, "here.yaml"), "--set a = %s", s.a);
+  coning_deck_free(d);
+  /* a deck made from another's text (a sweep's case template, named
+   * sweep_case.yaml) keeps the original's directory; its clones too */
+  char dir[64];
+  CHECK_OK(coning_deck_parse(&d, "sweep_case.yaml", text, strlen(text), &err),
+           &err);
+  CHECK(coning_deck_base(d, dir, sizeof dir) == NULL, "no directory");
+  CHECK_OK(coning_deck_set_base(d, "decks/sub", &err), &err);
+  coning_deck *c = NULL;
+  CHECK_OK(coning_deck_clone(&c, d, &err), &err);
+  memset(&s, 0, sizeof s);
+  m = coning_deck_get(c, "parameters");
+  CHECK_OK(coning_deck_bind(c, m, "parameters", tab, 5, CONING_SEC_PARAM, u, &s,
+                            &err),
+           &err);
+  CHECK(!strcmp(s.a, "decks/sub/m.yaml"), "template a = %s", s.a);
+  CHECK(!strcmp(s.c, "/abs/m.yaml") && !strcmp(s.f, "none"), "c, f");
+  coning_deck_free(c);
   coning_deck_free(d);
   coning_units_free(u);
 }
@@ -313,6 +367,58 @@ static void test_bad_decks(void)
   CHECK(n >= 20, "only %d bad decks", n);
 }
 
+/* The structured fields of an error (the Python binding's exception
+ * attributes) say what the message says: where, which key, what was
+ * expected -- set where the error is raised, for a value the binder
+ * rejects and for a check across parameters in derive(). */
+static void test_err_fields(void)
+{
+  CHECK(chdir(CONING_SOURCE_DIR) == 0, "chdir");
+  static const struct {
+    const char *file, *key, *expected;
+    int line, col;
+  } cases[] = {
+      {"negative_inertia.yaml", "parameters.A", "a positive value in kg m^2",
+       10, 6},
+      {"not_a_number.yaml", "parameters.gamma",
+       "a number with an optional unit of N m s/rad", 13, 10},
+      {"unknown_unit.yaml", "parameters.b_rotor", "a unit of m", 6, 12},
+      {"triangle.yaml", "parameters.I33", "", 9, 8},
+      {"missing_param.yaml", "parameters.C",
+       "rotor spin-axis inertia C (000 Table 1)", 3, 3},
+  };
+  coning_units *u = coning_units_alloc(NULL);
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    char path[256];
+    snprintf(path, sizeof path, "tests/decks/bad/%s", cases[i].file);
+    coning_err err;
+    coning_err_clear(&err);
+    coning_deck *d = NULL;
+    coning_case c;
+    int rc = coning_deck_load(&d, path, &err);
+    if (!rc) rc = coning_case_setup(&c, d, u, &err);
+    CHECK(rc == CONING_EINPUT, "%s: rc %d", cases[i].file, rc);
+    CHECK(!strcmp(err.file, path), "%s: file \"%s\"", cases[i].file, err.file);
+    CHECK(!strcmp(err.key, cases[i].key), "%s: key \"%s\", want \"%s\"",
+          cases[i].file, err.key, cases[i].key);
+    CHECK(!strcmp(err.expected, cases[i].expected),
+          "%s: expected \"%s\", want \"%s\"", cases[i].file, err.expected,
+          cases[i].expected);
+    if (cases[i].line) /* the place the message starts with */
+      CHECK(err.line == cases[i].line && err.col == cases[i].col,
+            "%s: at %d:%d, want %d:%d", cases[i].file, err.line, err.col,
+            cases[i].line, cases[i].col);
+    char head[4 * CONING_ERR_FIELD];
+    snprintf(head, sizeof head, "%s:%d:%d: %s: ", err.file, err.line, err.col,
+             err.key);
+    CHECK(!strncmp(err.msg, head, strlen(head)) || !cases[i].line,
+          "%s: message \"%s\" does not start with its fields \"%s\"",
+          cases[i].file, err.msg, head);
+    coning_deck_free(d);
+  }
+  coning_units_free(u);
+}
+
 int main(void)
 {
   coning_init();
@@ -322,5 +428,6 @@ int main(void)
   test_set();
   test_paths();
   test_bad_decks();
+  test_err_fields();
   return check_report("deck_test");
 }

@@ -1,155 +1,85 @@
-/* tests/plot_test.c -- the plot decimator (first/min/max/last per bin):
- * bounded output whatever the input's length, every point an input point,
- * x order, every extreme kept (globally and per bin), bins widening past
- * the announced range, non-finite values skipped; and a figure written
- * from a long series through the in-plot decimation. */
-#include <math.h>
-#include <stdlib.h>
+/* tests/plot_test.c -- plots are written (PNG and SVG, renamed into place),
+ * and PLplot can neither end the process nor print: its fatal error
+ * (plexit, which calls exit() whatever its handler returns) and its
+ * warnings (plabort) come back as errors from the guarded draw, after
+ * which plotting still works. Before the guard, the fatal case ended this
+ * process with PLplot's "Program aborted". */
+#include <stdio.h>
 #include <string.h>
-#include <unistd.h>
-#include <gsl/gsl_randist.h>
-#include <gsl/gsl_rng.h>
+#include <sys/stat.h>
+#include <plplot.h>
 #include "check.h"
-#include "coning/coning.h"
-#include "coning/plot.h"
+#include "util.h"
+#include "core/plot_impl.h"
 
-/* a signal with a fast oscillation, a slow trend and rare spikes */
-static double sig(double t, int k)
+/* PLplot's own fatal-error and warning entry points (plplotP.h, exported
+ * by libplplot) */
+void plexit(const char *msg);
+void plabort(const char *msg);
+
+static void fatal(void *ctx)
 {
-  double v = sin(37.3 * t + k) + 0.1 * t;
-  if (fmod(t, 97.13) < 1e-3) v += 50.0 * (k + 1); /* spikes */
-  return v;
+  (void)ctx;
+  plexit("coning plot_test: a fatal PLplot error");
 }
 
-static void test_decim(void)
+static void warn(void *ctx)
 {
-  enum { NS = 3, NB = 512 };
-  const double t0 = 2.385, t1 = 600.0;
-  const size_t N = 1000000;
-  coning_plot_decim *d = coning_plot_decim_alloc(NS, NB, t0, t1);
-  CHECK(d != NULL, "alloc");
-  double ymax[NS], ymin[NS];
-  for (int k = 0; k < NS; k++)
-    ymax[k] = -INFINITY, ymin[k] = INFINITY;
-  for (size_t i = 0; i < N; i++) {
-    const double t = t0 + (t1 - t0) * (double)i / (double)(N - 1);
-    double y[NS];
-    for (int k = 0; k < NS; k++)
-      y[k] = sig(t, k);
-    if (i % 1000 == 7) y[1] = NAN; /* skipped, not drawn */
-    for (int k = 0; k < NS; k++)
-      if (isfinite(y[k]))
-        ymax[k] = fmax(ymax[k], y[k]), ymin[k] = fmin(ymin[k], y[k]);
-    coning_plot_decim_add(d, t, y);
-  }
-  const size_t cap = coning_plot_decim_cap(d);
-  CHECK(cap == 4 * NB, "cap %zu", cap);
-  double *x = malloc(cap * sizeof *x), *y = malloc(cap * sizeof *y);
-  for (int k = 0; k < NS; k++) {
-    const size_t n = coning_plot_decim_get(d, (size_t)k, x, y);
-    double mx = -INFINITY, mn = INFINITY;
-    int ordered = 1, on_signal = 1;
-    for (size_t i = 0; i < n; i++) {
-      mx = fmax(mx, y[i]), mn = fmin(mn, y[i]);
-      if (i && x[i] < x[i - 1]) ordered = 0;
-      /* every output point is an input point (exactly) */
-      if (y[i] != sig(x[i], k)) on_signal = 0;
-    }
-    CHECK(n > NB && n <= cap, "series %d: %zu points", k, n);
-    CHECK(ordered && on_signal, "series %d: order %d, input points %d", k,
-          ordered, on_signal);
-    /* the extremes, spikes included, survive exactly */
-    CHECK(mx == ymax[k] && mn == ymin[k],
-          "series %d: extremes %.17g %.17g, want %.17g %.17g", k, mn, mx,
-          ymin[k], ymax[k]);
-  }
-  /* past the announced end: bins widen, extremes still kept */
-  double ylate[NS] = {1e3, -1e3, 7.0};
-  coning_plot_decim_add(d, 3 * t1, ylate);
-  for (int k = 0; k < NS; k++) {
-    const size_t n = coning_plot_decim_get(d, (size_t)k, x, y);
-    double mx = -INFINITY, mn = INFINITY, xl = -INFINITY;
-    for (size_t i = 0; i < n; i++)
-      mx = fmax(mx, y[i]), mn = fmin(mn, y[i]), xl = fmax(xl, x[i]);
-    CHECK(n <= cap, "widened: %zu points", n);
-    CHECK(mx == fmax(ymax[k], ylate[k]) && mn == fmin(ymin[k], ylate[k]) &&
-              xl == 3 * t1,
-          "widened series %d: extremes %g %g, last x %g", k, mn, mx, xl);
-  }
-  free(x);
-  free(y);
-  coning_plot_decim_free(d);
-  coning_plot_decim_free(NULL);
-  CHECK(coning_plot_decim_alloc(0, NB, 0, 1) == NULL, "0 series accepted");
+  (void)ctx;
+  plabort("coning plot_test: a PLplot warning");
 }
 
-/* Per bin: the max of the output inside any bin equals the input's. */
-static void test_bins(void)
+static size_t file_size(const char *path)
 {
-  enum { NB = 64 };
-  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(r, 2385);
-  const size_t N = 20000;
-  double *tx = malloc(N * sizeof *tx), *ty = malloc(N * sizeof *ty);
-  coning_plot_decim *d = coning_plot_decim_alloc(1, NB, 0.0, 1.0);
-  for (size_t i = 0; i < N; i++) {
-    tx[i] = (double)i / (double)N;
-    ty[i] = gsl_ran_gaussian_ziggurat(r, 1.0);
-    coning_plot_decim_add(d, tx[i], &ty[i]);
-  }
-  double x[4 * NB], y[4 * NB];
-  const size_t n = coning_plot_decim_get(d, 0, x, y);
-  int ok = 1;
-  for (int b = 0; b < NB && ok; b++) {
-    const double lo = (double)b / NB, hi = (double)(b + 1) / NB;
-    double mi = -INFINITY, mo = -INFINITY, ni = INFINITY, no = INFINITY;
-    for (size_t i = 0; i < N; i++)
-      if (tx[i] >= lo && tx[i] < hi) mi = fmax(mi, ty[i]), ni = fmin(ni, ty[i]);
-    for (size_t i = 0; i < n; i++)
-      if (x[i] >= lo && x[i] < hi) mo = fmax(mo, y[i]), no = fmin(no, y[i]);
-    ok = mi == mo && ni == no;
-    CHECK(ok, "bin %d: output range %g..%g, input %g..%g", b, no, mo, ni, mi);
-  }
-  coning_plot_decim_free(d);
-  free(tx);
-  free(ty);
-  gsl_rng_free(r);
+  struct stat st;
+  return stat(path, &st) == 0 ? (size_t)st.st_size : 0;
 }
 
-/* A figure from a 200 000-point history: drawn decimated, both files
- * written. */
-static void test_write(void)
+static void write_figure(const char *dir, const char *base)
 {
-  char dir[] = "/tmp/coning_plot_test_XXXXXX";
-  CHECK(mkdtemp(dir) != NULL, "mkdtemp");
-  coning_err err;
+  coning_err err = {0};
   coning_outdir *o = coning_outdir_alloc(dir, &err);
-  const size_t N = 200000;
-  double *x = malloc(2 * N * sizeof *x), *y = x + N;
-  for (size_t i = 0; i < N; i++)
-    x[i] = 0.01 * (double)i, y[i] = sig(x[i], 0);
-  coning_figure f;
-  memset(&f, 0, sizeof f);
-  f.npanels = 1;
-  f.panel[0].series[0] = (coning_series){x, y, N, NULL, 0};
-  f.panel[0].nseries = 1;
-  CHECK_OK(coning_plot_write(&f, o, "long", &err), &err);
-  char p[600];
-  for (int k = 0; k < 2; k++) {
-    snprintf(p, sizeof p, "%s/long.%s", dir, k ? "svg" : "png");
-    CHECK(access(p, R_OK) == 0, "%s not written", p);
-    unlink(p);
-  }
+  CHECK(o != NULL, "outdir: %s", err.msg);
+  if (!o) return;
+  double x[50], y[50];
+  for (int i = 0; i < 50; i++)
+    x[i] = 0.1 * i, y[i] = sin(2.385 * x[i]);
+  coning_figure fig;
+  memset(&fig, 0, sizeof fig);
+  fig.title = "plot_test";
+  fig.npanels = 1;
+  fig.panel[0] = (coning_panel){.title = "sine", .xlabel = "x", .ylabel = "y"};
+  fig.panel[0].series[0] = (coning_series){x, y, 50, NULL, 0};
+  fig.panel[0].nseries = 1;
+  CHECK_OK(coning_plot_write(&fig, o, base, &err), &err);
   coning_outdir_free(o);
-  rmdir(dir);
-  free(x);
+  char png[512], svg[512];
+  snprintf(png, sizeof png, "%s/%s.png", dir, base);
+  snprintf(svg, sizeof svg, "%s/%s.svg", dir, base);
+  CHECK(file_size(png) > 1000 && file_size(svg) > 1000, "%s: %zu, %zu bytes",
+        base, file_size(png), file_size(svg));
+  FILE *f = fopen(png, "rb");
+  unsigned char sig[8] = {0};
+  if (f) {
+    CHECK(fread(sig, 1, 8, f) == 8, "png read");
+    fclose(f);
+  }
+  CHECK(!memcmp(sig, "\x89PNG\r\n\x1a\n", 8), "%s is not a PNG", png);
 }
 
 int main(void)
 {
   coning_init();
-  test_decim();
-  test_bins();
-  test_write();
-  return check_report("plot");
+  const char *dir = CONING_BINARY_DIR "/plot_test_out";
+  write_figure(dir, "before");
+  coning_err err = {0};
+  int rc = coning_plot_guarded(fatal, NULL, &err);
+  CHECK(rc == CONING_EINTERNAL && strstr(err.msg, "a fatal PLplot error"),
+        "fatal: rc %d \"%s\"", rc, err.msg);
+  rc = coning_plot_guarded(warn, NULL, &err);
+  CHECK(rc == CONING_EINTERNAL && strstr(err.msg, "a PLplot warning"),
+        "warning: rc %d \"%s\"", rc, err.msg);
+  /* PLplot is usable after both */
+  write_figure(dir, "after");
+  return check_report("plot_test");
 }

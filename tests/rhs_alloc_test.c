@@ -28,6 +28,7 @@
 #include <gsl/gsl_errno.h>
 #include "check.h"
 #include "coning/coning.h"
+#include "coning/run.h"
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -149,7 +150,17 @@ static const struct {
     {"precession_damper", "examples/coning/damper_oblate.yaml", NULL},
     {"jet_damping", "examples/coning/jet_damping_sim.yaml", NULL},
     {"pam_slag", "examples/coning/pam_fig4.yaml", NULL},
+    {"projectile_linear", "examples/projectile/m107_muzzle.yaml", NULL},
+    {"projectile_6dof", "examples/projectile/m107_charge8.yaml", NULL},
+    /* no example deck: the one of docs/dev/adding-a-model.md, damper on */
+    {"symmetric_top", NULL, NULL},
 };
+
+static const char symmetric_top_deck[] =
+    "model: symmetric_top\n"
+    "parameters: {A: 100, C: 150, w3: 2, k: 5, T_s: 0.1}\n"
+    "initial: {cone: \"2 deg\"}\n"
+    "analysis: simulate\n";
 
 /* Known to fail, and why (the fix, a solve without BLAS for the small
  * fixed size as despin_exact's, is assigned after the model-contract
@@ -168,49 +179,64 @@ static const char *known_why(const char *name)
   return NULL;
 }
 
-static const char *deck_of(const char *name, const char **as)
+static int deck_of(const char *name, const char **rel, const char **as)
 {
   for (size_t i = 0; i < sizeof decks / sizeof decks[0]; i++)
-    if (!strcmp(decks[i].model, name)) return *as = decks[i].as, decks[i].deck;
-  return NULL;
+    if (!strcmp(decks[i].model, name))
+      return *rel = decks[i].deck, *as = decks[i].as, 1;
+  return 0;
+}
+
+/* The deck of table entry rel (NULL: the inline one). */
+static int deck_open(coning_deck **d, const char *rel, coning_err *err)
+{
+  if (!rel)
+    return coning_deck_parse(d, "symmetric_top.yaml", symmetric_top_deck,
+                             strlen(symmetric_top_deck), err);
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", CONING_SOURCE_DIR, rel);
+  return coning_deck_load(d, path, err);
 }
 
 /* Counted calls of m's rhs; returns allocations + locks, into *na, *nl. */
 static int check_model(const coning_model *m, unsigned long *na,
                        unsigned long *nl, coning_err *err)
 {
-  const char *as = NULL, *rel = deck_of(m->name, &as);
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", CONING_SOURCE_DIR, rel);
+  const char *as = NULL, *rel = NULL;
+  deck_of(m->name, &rel, &as);
   coning_units *u = coning_units_alloc(err);
   coning_deck *d = NULL;
   coning_case c;
   memset(&c, 0, sizeof c);
-  int rc = !u || coning_deck_load(&d, path, err);
+  void *ws = NULL;
+  int rc = !u || deck_open(&d, rel, err);
   char set[128];
   snprintf(set, sizeof set, "model=%s", as ? as : m->name);
   if (!rc && as) rc = coning_deck_set(d, set, err);
   if (!rc) rc = coning_case_setup(&c, d, u, err);
   if (!rc && c.model != m)
-    rc = coning_errf(err, CONING_EINPUT, "%s is a %s deck", rel, c.model->name);
-  const size_t n = rc ? 0 : m->dim(c.p);
+    rc = coning_errf(err, CONING_EINPUT, "%s is a %s deck",
+                     rel ? rel : "the inline deck", c.model->name);
+  const size_t n = rc ? 0 : coning_model_dim(m, c.p);
+  if (!rc) rc = coning_model_ws_alloc(m, c.p, &ws, err);
   double *y = calloc(3 * (n ? n : 1), sizeof *y), *yp = y + n, *f = yp + n;
   if (!rc) rc = m->init(c.p, y, err);
   if (!rc) {
     for (size_t i = 0; i < n; i++) /* a nearby state, all components moved */
       yp[i] = y[i] * (1 + 1.7e-3 * (double)((i % 5) + 1)) + 1e-6;
-    int s = m->rhs(0.0, y, f, c.p); /* first use: not counted */
+    int s = m->rhs(0.0, y, f, c.p, ws); /* first use: not counted */
     nalloc = nlock = 0;
     counting = 1;
-    s |= m->rhs(0.0, y, f, c.p);
-    s |= m->rhs(0.37, y, f, c.p);
+    s |= m->rhs(0.0, y, f, c.p, ws);
+    s |= m->rhs(0.37, y, f, c.p, ws);
     for (int k = 0; k < 8; k++)
-      s |= m->rhs(0.1 * k, yp, f, c.p);
+      s |= m->rhs(0.1 * k, yp, f, c.p, ws);
     counting = 0;
     *na = nalloc, *nl = nlock;
     if (s) rc = coning_errf(err, CONING_ENUMERIC, "rhs returned %d", s);
   }
   free(y);
+  coning_model_ws_free(m, ws);
   coning_case_release(&c);
   coning_deck_free(d);
   coning_units_free(u);
@@ -222,16 +248,13 @@ static int check_integrator(unsigned long *na, unsigned long *nl,
                             coning_err *err)
 {
   const coning_model *m = coning_model_find("gyrostat");
-  const char *as;
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", CONING_SOURCE_DIR,
-           deck_of("gyrostat", &as));
+  const char *as, *rel;
+  deck_of("gyrostat", &rel, &as);
   coning_units *u = coning_units_alloc(err);
   coning_deck *d = NULL;
   coning_case c;
   memset(&c, 0, sizeof c);
-  int rc =
-      !u || coning_deck_load(&d, path, err) || coning_case_setup(&c, d, u, err);
+  int rc = !u || deck_open(&d, rel, err) || coning_case_setup(&c, d, u, err);
   coning_integ *w = NULL;
   double y0[64];
   if (!rc) rc = m->init(c.p, y0, err);
@@ -278,8 +301,8 @@ int main(void)
     const coning_model *m = *mp;
     if (!m->rhs) continue;
     nmodels++;
-    const char *as;
-    if (!deck_of(m->name, &as)) {
+    const char *as, *rel;
+    if (!deck_of(m->name, &rel, &as)) {
       CHECK(0, "model %s has a rhs but no deck in this test's table", m->name);
       continue;
     }
@@ -304,7 +327,7 @@ int main(void)
 #endif
     }
   }
-  CHECK(nmodels >= 18, "only %zu models with a rhs", nmodels);
+  CHECK(nmodels >= 21, "only %zu models with a rhs", nmodels);
   unsigned long na = 0, nl = 0;
   coning_err err;
   coning_err_clear(&err);

@@ -1,5 +1,6 @@
-/* coning/analysis.h -- a case (model + parameters + analysis + settings,
- * resolved from a deck) and the analyses that run on it.
+/* coning/analysis.h -- the analysis contract (the layer src/analysis/):
+ * a case (model + parameters + analysis + settings, resolved from a deck
+ * by coning_case_setup, coning/run.h) and the analyses that run on it.
  *
  * An analysis is a const table like a model: its settings (deck section
  * `run:`) are a parameter table over its own settings struct. Every analysis
@@ -12,8 +13,10 @@
 #include "coning/deck.h"
 #include "coning/err.h"
 #include "coning/integrate.h"
+#include "coning/limits.h"
 #include "coning/model.h"
 #include "coning/output.h"
+#include "coning/sweep_map.h"
 #include "coning/units.h"
 
 #ifdef __cplusplus
@@ -25,107 +28,38 @@ typedef struct coning_analysis coning_analysis;
 /* Integrator settings most analyses share; embed in a settings struct and
  * list CONING_RUN_PARAMS(type, field) in its table. */
 typedef struct {
-  int method; /* index into coning_integ_methods() */
+  int method; /* index into CONING_INTEG_CHOICES (coning_integ_method_name) */
   double rtol, atol, h0, hmax, hmin, t_end, dt_out;
 } coning_run_settings;
 
-#define CONING_RUN_METHODS                                                     \
-  "auto|dop853|rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|bsimp|"   \
-  "msbdf"
-
-#define CONING_RUN_PARAMS(type, f)                                              \
-  {"method",                                                                    \
-   "1",                                                                         \
-   CONING_ENUM,                                                                 \
-   CONING_SEC_SETTINGS,                                                         \
-   offsetof(type, f.method),                                                    \
-   0,                                                                           \
-   0,                                                                           \
-   0,                                                                           \
-   0,                                                                           \
-   CONING_RUN_METHODS,                                                          \
-   0,                                                                           \
-   0,                                                                           \
-   "integration method: auto (the model's choice, else dop853), dop853 "        \
-   "(dense output), or GSL odeiv2's; bsimp, msbdf, rk*imp are implicit"},       \
-      {"rtol",                                                                  \
-       "1",                                                                     \
-       CONING_REAL,                                                             \
-       CONING_SEC_SETTINGS,                                                     \
-       offsetof(type, f.rtol),                                                  \
-       1e-10,                                                                   \
-       0,                                                                       \
-       1,                                                                       \
-       CONING_F_GT_MIN,                                                         \
-       NULL,                                                                    \
-       0,                                                                       \
-       0,                                                                       \
-       "relative tolerance"},                                                   \
-      {"atol",                                                                  \
-       "1",                                                                     \
-       CONING_REAL,                                                             \
-       CONING_SEC_SETTINGS,                                                     \
-       offsetof(type, f.atol),                                                  \
-       1e-12,                                                                   \
-       0,                                                                       \
-       1e300,                                                                   \
-       0,                                                                       \
-       NULL,                                                                    \
-       0,                                                                       \
-       0,                                                                       \
-       "absolute tolerance (state units)"},                                     \
-      {"h0",                                                                    \
-       "s",                                                                     \
-       CONING_REAL,                                                             \
-       CONING_SEC_SETTINGS,                                                     \
-       offsetof(type, f.h0),                                                    \
-       0,                                                                       \
-       0,                                                                       \
-       1e300,                                                                   \
-       0,                                                                       \
-       NULL,                                                                    \
-       0,                                                                       \
-       0,                                                                       \
-       "first step (0: automatic)"},                                            \
-      {"h_max",                                                                 \
-       "s",                                                                     \
-       CONING_REAL,                                                             \
-       CONING_SEC_SETTINGS,                                                     \
-       offsetof(type, f.hmax),                                                  \
-       0,                                                                       \
-       0,                                                                       \
-       1e300,                                                                   \
-       0,                                                                       \
-       NULL,                                                                    \
-       0,                                                                       \
-       0,                                                                       \
-       "largest step (0: none)"},                                               \
-      {"h_min",                                                                 \
-       "s",                                                                     \
-       CONING_REAL,                                                             \
-       CONING_SEC_SETTINGS,                                                     \
-       offsetof(type, f.hmin),                                                  \
-       0,                                                                       \
-       0,                                                                       \
-       1e300,                                                                   \
-       0,                                                                       \
-       NULL,                                                                    \
-       0,                                                                       \
-       0,                                                                       \
-       "step below which integration fails (0: auto)"},                         \
-      {"t_end", "s", CONING_REAL, CONING_SEC_SETTINGS, offsetof(type, f.t_end), \
-       600.0,   0,   1e300,       CONING_F_GT_MIN,     NULL,                    \
-       0,       0,   "end time"},                                               \
-  {                                                                             \
-    "dt_out", "s", CONING_REAL, CONING_SEC_SETTINGS, offsetof(type, f.dt_out),  \
-        0.1, 0, 1e300, 0, NULL, 0, 0, "output interval (0: every step)"         \
-  }
+#define CONING_RUN_PARAMS(S, f)                                                \
+  CONING_PARAM_ENUM(CONING_SEC_SETTINGS, S, f.method, "method",                \
+                    CONING_INTEG_CHOICES, 0,                                   \
+                    "integration method: auto (the model's choice, else "      \
+                    "dop853), dop853 (dense output), or GSL odeiv2's; bsimp, " \
+                    "msbdf, rk*imp are implicit"),                             \
+      CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.rtol, "rtol", "1", 1e-10, 0, \
+                        1, CONING_F_GT_MIN, "relative tolerance"),             \
+      CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.atol, "atol", "1", 1e-12, 0, \
+                        1e300, 0, "absolute tolerance (state units)"),         \
+      CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.h0, "h0", "s", 0, 0, 1e300,  \
+                        0, "first step (0: automatic)"),                       \
+      CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.hmax, "h_max", "s", 0, 0,    \
+                        1e300, 0, "largest step (0: none)"),                   \
+      CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.hmin, "h_min", "s", 0, 0,    \
+                        1e300, 0,                                              \
+                        "step below which integration fails (0: auto)"),       \
+      CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.t_end, "t_end", "s", 600.0,  \
+                        0, 1e300, CONING_F_GT_MIN, "end time"),                \
+      CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.dt_out, "dt_out", "s", 0.1,  \
+                        0, 1e300, 0, "output interval (0: every step)")
 
 /* Fill integrator options from run settings (t0 = 0). */
 void coning_run_settings_opts(const coning_run_settings *s,
                               coning_integ_opts *o);
 
-/* A resolved case. Owns p and s; borrows deck. */
+/* A resolved case (coning_case_setup, coning/run.h). Owns p, s and the
+ * store; borrows deck and units. An analysis reads it only. */
 typedef struct {
   const coning_model *model;
   void *p; /* model params struct, derived */
@@ -133,17 +67,8 @@ typedef struct {
   void *s; /* analysis settings struct */
   const coning_deck *deck;
   const coning_units *units;
+  coning_store *store; /* immutable data derive() loaded (appendages) */
 } coning_case;
-
-/* Resolve a deck: model name, parameters, initial conditions, derive(),
- * analysis name and settings, then the analysis's own check(). Nothing is
- * written anywhere. On failure *c is released. */
-int coning_case_setup(coning_case *c, const coning_deck *d,
-                      const coning_units *u, coning_err *err);
-void coning_case_release(coning_case *c);
-
-/* Progress report: fraction done in [0,1] and a short label. */
-typedef void (*coning_progress_fn)(void *ctx, double frac, const char *what);
 
 typedef struct {
   const coning_case *c;
@@ -159,6 +84,30 @@ typedef struct {
    * finished journaled; other analyses run on (the CLI ends them). */
   const volatile int *cancel;
 } coning_job;
+
+/* ---- sizes checked before they are used (issue 16; coning/limits.h) ---- */
+/* Samples of a series over span at interval dt: floor(span / dt) + extra,
+ * into *n. CONING_EINPUT (message "file:line:col: key: ...", key the dotted
+ * deck path of dt, e.g. "run.dt_out", span_key that of span) unless span
+ * >= 0 and dt > 0 are finite and span / dt <= CONING_SAMPLES_MAX. c may be
+ * NULL (no deck place in the message). */
+int coning_sample_count(const coning_case *c, const char *key,
+                        const char *span_key, double span, double dt,
+                        size_t extra, size_t *n, coning_err *err);
+
+/* The checks every case with the shared run settings (CONING_RUN_PARAMS)
+ * gets after its deck is bound: run.t_end / run.dt_out samples at most
+ * CONING_SAMPLES_MAX; run.h_max resolvable at run.t_end (t + h_max > t)
+ * and at most CONING_INTEG_MAX_STEPS steps. Called by coning_case_setup. */
+int coning_case_check_run(const coning_case *c, coning_err *err);
+
+/* Bytes the case's main series will write (rows t_end / dt_out, or t_end /
+ * h_max when every step is written, times 1 + the model's outputs columns
+ * of at most 17 characters), or 0 if it has no such series; how (may be
+ * NULL) receives the reasoning for a message. A lower bound for analyses
+ * that write several series: the output limit is also enforced as files
+ * grow. */
+double coning_case_output_estimate(const coning_case *c, char *how, size_t len);
 
 struct coning_analysis {
   const char *name; /* "simulate" */
@@ -177,16 +126,6 @@ struct coning_analysis {
    * other unknown top-level key is an error. */
   const char *sections;
 };
-
-const coning_analysis *const *coning_analyses(void); /* NULL-terminated */
-const coning_analysis *coning_analysis_find(const char *name);
-
-/* Run a case's analysis (calls job->c->analysis->run). */
-int coning_job_run(coning_job *job, coning_err *err);
-
-/* Write the standard summary sections (tool version, model, analysis,
- * parameters in SI, derived quantities) into s. */
-void coning_summary_case(coning_summary *s, const coning_case *c);
 
 #ifdef __cplusplus
 }

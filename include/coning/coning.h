@@ -1,9 +1,14 @@
 /* coning/coning.h -- the whole public API. */
 #ifndef CONING_CONING_H
 #define CONING_CONING_H
+#include "coning/aero.h"
 #include "coning/analysis.h"
+#include "coning/atmosphere.h"
+#include "coning/ballistics.h"
+#include "coning/clock.h"
 #include "coning/deck.h"
 #include "coning/err.h"
+#include "coning/history.h"
 #include "coning/integrate.h"
 #include "coning/limits.h"
 #include "coning/linalg.h"
@@ -11,5 +16,9 @@
 #include "coning/output.h"
 #include "coning/plot.h"
 #include "coning/rate.h"
+#include "coning/run.h"
+#include "coning/sweep.h"
+#include "coning/sweep_map.h"
+#include "coning/table.h"
 #include "coning/units.h"
 #endif

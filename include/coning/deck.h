@@ -8,7 +8,8 @@
  *   analysis: simulate          # a name from `coning analyses`
  *   run:        { key: value }  # the analysis's settings
  *   (analysis-specific sections, e.g. sweep:)
- * --set a.b.c=value overrides or adds any scalar. */
+ * --set a.b.c=value overrides or adds any value; a value written in
+ * brackets is a list (--set 'parameters.cone_axis=[1, 0, 0]'). */
 #ifndef CONING_DECK_H
 #define CONING_DECK_H
 
@@ -37,15 +38,23 @@ int coning_deck_parse(coning_deck **out, const char *name, const char *text,
 int coning_deck_clone(coning_deck **out, const coning_deck *d, coning_err *err);
 void coning_deck_free(coning_deck *d);
 
-/* "a.b.c=value" (value may be a unit string). Creates missing maps. */
+/* "a.b.c=value" (value may be a unit string, or a list "[v1, v2, ...]"
+ * whose items may carry units). Creates missing maps. */
 int coning_deck_set(coning_deck *d, const char *assignment, coning_err *err);
 /* Set path to a scalar text (no parsing of '='). */
 int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
                          coning_err *err);
 
 const char *coning_deck_file(const coning_deck *d);
+/* The directory relative file names in the deck are resolved against: by
+ * default the deck file's (NULL if its name has none: the working
+ * directory). A deck made from another's text (a sweep's case template)
+ * keeps the original's. coning_deck_base writes into buf if needed. */
+int coning_deck_set_base(coning_deck *d, const char *dir, coning_err *err);
+const char *coning_deck_base(const coning_deck *d, char *buf, size_t len);
 const coning_node *coning_deck_root(const coning_deck *d);
-/* Node at a dotted path from the root, or NULL. */
+/* Node at a dotted path from the root ("initial.w[1]": item 1 of a list),
+ * or NULL. */
 const coning_node *coning_deck_get(const coning_deck *d, const char *path);
 
 coning_node_kind coning_node_kind_of(const coning_node *n);

@@ -6,9 +6,9 @@
  * from dop853's continuous extension (3 evaluations per step with
  * samples), or for GSL's explicit Runge-Kutta methods from one extra step
  * of the same method from the step's start; implicit and multistep
- * methods step to the sample times. Events the model declares (next_event) are
- * stepped to exactly. The workspace is allocated once and reused across runs
- * (cone sweeps). */
+ * methods step to the sample times. Events the model declares
+ * (next_event) are stepped to exactly. The integrator and the model's
+ * workspace are allocated once and reused across runs (cone sweeps). */
 #ifndef CONING_INTEGRATE_H
 #define CONING_INTEGRATE_H
 
@@ -19,6 +19,30 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The integration methods: the one list (name, stiff, explicit
+ * Runge-Kutta), from which integrate.c builds its table and
+ * CONING_INTEG_CHOICES the "auto|dop853|rk8pd|..." choices of deck tables.
+ * The first, auto, is the default: the model's integ_method, else dop853
+ * (ours, coning/dop853.h); the rest are GSL odeiv2's
+ * (gsl_odeiv2_step_<name>). */
+/* clang-format off */
+#define CONING_INTEG_GSL_METHODS(NEXT)                                         \
+  NEXT(rk8pd, 0, 1)                                                            \
+  NEXT(rkf45, 0, 1)                                                            \
+  NEXT(rkck, 0, 1)                                                             \
+  NEXT(rk4, 0, 1)                                                              \
+  NEXT(rk2, 0, 1)                                                              \
+  NEXT(msadams, 0, 0)                                                          \
+  NEXT(rk4imp, 1, 0)                                                           \
+  NEXT(rk2imp, 1, 0)                                                           \
+  NEXT(rk1imp, 1, 0)                                                           \
+  NEXT(bsimp, 1, 0)                                                            \
+  NEXT(msbdf, 1, 0)
+/* clang-format on */
+#define CONING_INTEG_NEXT_(name, stiff, rk) "|" #name
+#define CONING_INTEG_CHOICES                                                   \
+  "auto|dop853" CONING_INTEG_GSL_METHODS(CONING_INTEG_NEXT_)
 
 typedef struct {
   const char *method;      /* auto (default: the model's integ_method, else
@@ -63,10 +87,19 @@ enum { CONING_STOP = 1 };
 
 typedef struct coning_integ coning_integ;
 
-/* p must stay valid while w is used; the model's derive() must have run. */
-coning_integ *coning_integ_alloc(const coning_model *m, void *p,
+/* An integrator for model m with derived parameters p (borrowed: p must
+ * stay valid and unchanged while w is used). It owns the model's workspace
+ * for its runs (m->ws_alloc), reset at t0 of every run. */
+coning_integ *coning_integ_alloc(const coning_model *m, const void *p,
                                  const coning_integ_opts *o, coning_err *err);
 void coning_integ_free(coning_integ *w);
+/* Run on other (derived) parameters from now on -- or the same struct after
+ * changing and re-deriving it: the workspace is rebuilt from p. On failure
+ * w keeps its old parameters and workspace. */
+int coning_integ_set_params(coning_integ *w, const void *p, coning_err *err);
+/* The model workspace of the runs (NULL for a model with none): a sample
+ * callback passes it to m->output with the state it is given. */
+void *coning_integ_ws(const coning_integ *w);
 
 /* Integrate from y0 (dim values). On success y_end (may be NULL) holds the
  * final state. A numerical failure returns CONING_ENUMERIC with the time and
@@ -78,8 +111,11 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
 /* Is `name` a method we know? Is it one that needs a Jacobian? */
 int coning_integ_method_known(const char *name);
 int coning_integ_method_stiff(const char *name);
-/* "rk8pd|rkf45|..." for messages and `coning models`. */
+/* CONING_INTEG_CHOICES, for messages. */
 const char *coning_integ_methods(void);
+/* Name of method k of CONING_INTEG_CHOICES (the index an enum row of that
+ * choices stores), or NULL if out of range. */
+const char *coning_integ_method_name(int k);
 
 #ifdef __cplusplus
 }

@@ -2,19 +2,45 @@
  *
  * Each model file exports one const coning_model table (the pattern of
  * gsl_odeiv2_step_type and luaL_Reg). The deck reader, `coning models`,
- * `coning check`, --set, sweeps and writers are written once, against it.
+ * `coning check`, --set, sweeps, the integrator and the writers are written
+ * once, against it. docs/dev/adding-a-model.md walks through a small one.
  *
- * A model's parameters live in one plain struct of SI doubles (params_size
- * bytes). The parameter table maps deck keys to offsets in that struct; the
- * same struct holds the initial conditions (section CONING_SEC_INITIAL), the
- * values derive() computes, and any scratch derive() allocates for the
- * right-hand side (released by release()). One struct per case, so sweeps
- * may run cases in threads with no shared mutable state. */
+ * The contract: three kinds of data, kept apart.
+ *
+ *  - Parameters: one plain struct of SI values (params_size bytes), bound
+ *    from the deck through the parameter table and then completed by
+ *    derive(), which alone writes it (derived values, checks across
+ *    parameters). It owns no memory, so `q = *p` is a safe clone: an
+ *    analysis copies the parameters, changes a field and derives the copy
+ *    again. Read-only everywhere else (every hook takes const void *p), so
+ *    one struct serves any number of threads.
+ *  - Immutable case data: what derive() loads from files or assembles at
+ *    great cost (appendage modal data, the flexible model's matrices) is
+ *    handed to the case's store (ctx->store) and referenced from the
+ *    parameters by const pointers: shared read-only by every copy, freed
+ *    with the case.
+ *  - Workspace: what a run changes or scribbles on -- right-hand-side
+ *    scratch, interpolants built from the parameters, the state of a
+ *    sampled controller or filter that events update. ws_alloc() builds
+ *    one from derived parameters; reset() puts its run-time state back to
+ *    t0, and the integrator calls it at the start of every run; ws_free()
+ *    frees it. One workspace per thread: the integrator owns one for its
+ *    runs; analyses that evaluate rhs or outputs themselves use
+ *    coning_model_ws_alloc(). A model needing none leaves the three hooks
+ *    NULL (ws is then NULL in every hook).
+ *
+ * Hooks that evaluate the motion (rhs, jac, output, next_event,
+ * apply_event) get both the parameters and the workspace; hooks that
+ * depend on the parameters alone (dim, init, state_name) get the
+ * parameters only. */
 #ifndef CONING_MODEL_H
 #define CONING_MODEL_H
 
+#include <math.h>
 #include <stddef.h>
 #include "coning/err.h"
+#include "coning/output.h"
+#include "coning/units.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -41,7 +67,9 @@ enum {
   CONING_F_GT_MIN = 1u << 0,     /* strictly greater than min (min excluded) */
   CONING_F_NONZERO = 1u << 1,    /* zero is non-physical (a spin rate) */
   CONING_F_DERIVED_OK = 1u << 2, /* optional, NAN default means "derive it" */
-  CONING_F_PATH = 1u << 3 /* a CONING_STR file name: relative to the deck */
+  CONING_F_PATH = 1u << 3 /* a CONING_STR file name: relative to the deck;
+                             choices "none|..." lists words that are not
+                             file names and are kept as written */
 };
 
 typedef struct {
@@ -53,7 +81,8 @@ typedef struct {
   double def;          /* SI default; NAN = required (unless DERIVED_OK) */
   double min, max;     /* SI, inclusive unless CONING_F_GT_MIN */
   unsigned flags;      /* CONING_F_* */
-  const char *choices; /* ENUM: "cubic|piecewise|quintic|table" */
+  const char *choices; /* ENUM: "cubic|piecewise|quintic|table";
+                          STR with CONING_F_PATH: words that are not files */
   size_t maxlen;       /* VEC and STR capacity */
   size_t count_offset; /* VEC: offsetof the size_t element count */
   const char *doc;     /* one line, with the paper symbol and seed/eq */
@@ -71,45 +100,81 @@ typedef struct {
   const char *doc;
 } coning_quantity;
 
+/* The case's store of immutable data (see the header comment): derive()
+ * hands it what it loads; the store frees everything with itself. */
+typedef struct coning_store coning_store;
+coning_store *coning_store_alloc(void);
+void coning_store_free(coning_store *s); /* accepts NULL */
+/* Give obj to the store, to be freed with free_fn(obj) when the store is.
+ * On failure obj is freed at once and CONING_ENOMEM returned. */
+int coning_store_add(coning_store *s, void *obj, void (*free_fn)(void *),
+                     coning_err *err);
+
+/* What derive() may use besides the parameters. Both may be NULL for a
+ * model that reads no files (derive() then fails cleanly if it needs
+ * them). */
+typedef struct {
+  const coning_units *units; /* for data files the parameters name */
+  coning_store *store;       /* takes what derive() loads (immutable) */
+} coning_derive_ctx;
+
 typedef struct coning_model coning_model;
 
 struct coning_model {
-  const char *name; /* "aec_bearing" */
+  const char *name; /* "aec_bearing": the registered name, = the file stem */
   const char *cite; /* "000 Eqs. (11a)-(11c), (12)" */
   const char *doc;  /* one line for `coning models` */
 
-  const coning_param *params;
+  const coning_param *params; /* CONING_PARAM_* rows (parameters, initial) */
   size_t nparams;
-  const coning_quantity *derived;
+  const coning_quantity *derived; /* CONING_DERIVED rows */
   size_t nderived;
-  const coning_quantity *outputs; /* output columns, in order */
+  const coning_quantity *outputs; /* CONING_OUTPUT rows, in column order */
   size_t noutputs;
   size_t params_size;
 
-  /* State dimension for these parameters. */
+  /* State dimension: nstate, or, where it depends on the (derived)
+   * parameters, dim(p) (then nstate is 0). Read it with coning_model_dim. */
+  size_t nstate;
   size_t (*dim)(const void *p);
-  /* Cross-parameter checks and derived values; may allocate scratch. */
-  int (*derive)(void *p, coning_err *err);
-  /* Free whatever derive() allocated (may be NULL). Safe after a failed
-   * derive() and on a zeroed struct. */
-  void (*release)(void *p);
+  /* Checks across parameters and the derived values; the only hook that
+   * writes p. Errors name the key: coning_errk(err, code, "parameters.k3",
+   * ...). Loads files through ctx (units, store). */
+  int (*derive)(void *p, const coning_derive_ctx *ctx, coning_err *err);
+  /* Workspace for runs with these parameters, or all three NULL. ws_alloc
+   * returns NULL with err set on failure; ws_free accepts NULL; reset
+   * restores the run-time state at t0 (called by the integrator at the
+   * start of every run; NULL: nothing to reset). */
+  void *(*ws_alloc)(const void *p, coning_err *err);
+  void (*ws_free)(void *ws);
+  void (*reset)(const void *p, void *ws, double t0);
   /* Initial state from the initial-condition parameters. */
   int (*init)(const void *p, double y0[], coning_err *err);
-  /* GSL odeiv2 signature; allocates nothing. GSL_EBADFUNC on non-finite. */
-  int (*rhs)(double t, const double y[], double dydt[], void *p);
+  /* dy/dt. Allocates nothing, prints nothing; ws is scratch (it must not
+   * change run-time state: only apply_event does). GSL_EBADFUNC on a
+   * non-finite result stops the run; other non-zero values make the step
+   * smaller. */
+  int (*rhs)(double t, const double y[], double dydt[], const void *p,
+             void *ws);
   /* Jacobian (row-major dfdy[i*dim+j]) or NULL: the integrator then forms
    * one by finite differences for the stiff methods. */
-  int (*jac)(double t, const double y[], double *dfdy, double dfdt[], void *p);
-  /* Output columns (SI) from a state. */
-  void (*output)(double t, const double y[], const void *p, double out[]);
+  int (*jac)(double t, const double y[], double *dfdy, double dfdt[],
+             const void *p, void *ws);
+  /* Output columns (SI) from a state, with the workspace of the run that
+   * produced it (run-time state such as a held controller output). */
+  void (*output)(double t, const double y[], const void *p, void *ws,
+                 double out[]);
   /* Name of state component i, for failure reports (NULL: "y[i]"). */
   const char *(*state_name)(const void *p, size_t i);
 
-  /* Discontinuities (sampled-data hold, jet pulses), or NULL. next_event
-   * returns the first event time > t (INFINITY if none); the integrator
-   * stops there, calls apply_event and restarts the step. */
-  double (*next_event)(const void *p, double t);
-  int (*apply_event)(void *p, double t, double y[], coning_err *err);
+  /* Discontinuities (sampled-data hold, jet pulses, burnout), or NULL.
+   * next_event returns the first event time > t (INFINITY if none); the
+   * integrator stops there, calls apply_event (which may change y and the
+   * workspace's run-time state; NULL: a restart only) and restarts the
+   * step. */
+  double (*next_event)(const void *p, const void *ws, double t);
+  int (*apply_event)(const void *p, void *ws, double t, double y[],
+                     coning_err *err);
 
   /* Indices into outputs for the coning-rate estimator (-1: none): the cone
    * angle and a signal that oscillates at the nutation frequency (its
@@ -129,6 +194,40 @@ struct coning_model {
   const char *integ_method;
 };
 
+/* The state dimension of m for derived parameters p (nstate or dim(p)). */
+size_t coning_model_dim(const coning_model *m, const void *p);
+
+/* The status a right-hand side returns for its n derivatives f: 0
+ * (GSL_SUCCESS) when all are finite, else GSL_EBADFUNC, which stops the
+ * run with the time and state reached. */
+int coning_rhs_status(const double f[], size_t n);
+
+/* The unit a quantity is shown in: disp if it has one, else the SI unit. */
+const char *coning_quantity_unit(const coning_quantity *q);
+
+/* A CSV of m's outputs (DIR/name): a column t (s), then outputs 0..n-1 in
+ * their display units. Rows: coning_model_csv_row. */
+int coning_model_csv_open(coning_outdir *o, const char *name,
+                          const coning_model *m, size_t n, coning_csv **csv,
+                          coning_err *err);
+/* One row: t and out[0..n-1] (SI) scaled to the display units; row is the
+ * caller's scratch of n + 1 values. */
+int coning_model_csv_row(coning_csv *csv, const coning_model *m, size_t n,
+                         double t, const double out[], double row[],
+                         coning_err *err);
+
+/* A workspace of m for derived parameters p, for evaluating rhs, jac or
+ * output outside an integrator: *ws = NULL for a model with none. Reset to
+ * t = 0 (coning_model_ws_reset for another t0). */
+int coning_model_ws_alloc(const coning_model *m, const void *p, void **ws,
+                          coning_err *err);
+void coning_model_ws_free(const coning_model *m, void *ws);
+void coning_model_ws_reset(const coning_model *m, const void *p, void *ws,
+                           double t0);
+/* m->derive(p, ctx) with ctx = {NULL, NULL}: for models that read no
+ * files, and for re-deriving a copy whose file data are already loaded. */
+int coning_model_derive(const coning_model *m, void *p, coning_err *err);
+
 /* The registry (src/models/registry.c holds the only list). */
 const coning_model *const *coning_models(void); /* NULL-terminated */
 const coning_model *coning_model_find(const char *name);
@@ -140,8 +239,83 @@ const coning_param *coning_param_find(const coning_param *tab, size_t n,
  * zero counts for vectors, first choice for enums). */
 void coning_params_defaults(const coning_param *tab, size_t n, void *dst);
 
-/* Convenience for table entries. */
-#define CONING_OFF(type, field) offsetof(type, field)
+/* ---- table rows -------------------------------------------------------------
+ * The one vocabulary for every model's and analysis's tables: a macro per
+ * row type, expanding to a designated initialiser, so that a row names
+ * what each value is and cannot put one in the wrong field.
+ *   sec    CONING_SEC_PARAM (deck `parameters:`), CONING_SEC_INITIAL
+ *          (`initial:`) or CONING_SEC_SETTINGS (an analysis's `run:`)
+ *   S, f   the struct and its field (a member path: R[0], run.t_end)
+ *   key    the deck key; unit the SI unit of the value ("1": none)
+ *   def    SI default (REAL: NAN = required unless CONING_F_DERIVED_OK;
+ *          ENUM: the index of a choice); lo, hi the SI range
+ *   flags  CONING_F_* or 0;  doc one line with the paper symbol and source
+ * A vector's capacity and a string's are the field's own size; nf is the
+ * size_t field that receives a vector's count. */
+#define CONING_PARAM_REAL(sec, S, f, key_, unit_, def_, lo, hi, flags_, doc_)  \
+  {                                                                            \
+    .key = (key_), .unit = (unit_), .type = CONING_REAL, .section = (sec),     \
+    .offset = offsetof(S, f), .def = (def_), .min = (lo), .max = (hi),         \
+    .flags = (flags_), .doc = (doc_)                                           \
+  }
+#define CONING_PARAM_INT(sec, S, f, key_, def_, lo, hi, doc_)                  \
+  {                                                                            \
+    .key = (key_), .unit = "1", .type = CONING_INT, .section = (sec),          \
+    .offset = offsetof(S, f), .def = (def_), .min = (lo), .max = (hi),         \
+    .doc = (doc_)                                                              \
+  }
+#define CONING_PARAM_BOOL(sec, S, f, key_, def_, doc_)                         \
+  {                                                                            \
+    .key = (key_), .unit = "1", .type = CONING_BOOL, .section = (sec),         \
+    .offset = offsetof(S, f), .def = (def_), .min = 0, .max = 1, .doc = (doc_) \
+  }
+#define CONING_PARAM_ENUM(sec, S, f, key_, choices_, def_, doc_)               \
+  {                                                                            \
+    .key = (key_), .unit = "1", .type = CONING_ENUM, .section = (sec),         \
+    .offset = offsetof(S, f), .def = (def_), .choices = (choices_),            \
+    .doc = (doc_)                                                              \
+  }
+#define CONING_PARAM_VEC(sec, S, f, nf, key_, unit_, lo, hi, flags_, doc_)     \
+  {                                                                            \
+    .key = (key_), .unit = (unit_), .type = CONING_VEC, .section = (sec),      \
+    .offset = offsetof(S, f), .min = (lo), .max = (hi), .flags = (flags_),     \
+    .maxlen = sizeof(((S *)0)->f) / sizeof(double),                            \
+    .count_offset = offsetof(S, nf), .doc = (doc_)                             \
+  }
+/* words: for a file name (CONING_F_PATH), the words that are not files
+ * ("none"), or NULL */
+#define CONING_PARAM_STR(sec, S, f, key_, flags_, words, doc_)                 \
+  {                                                                            \
+    .key = (key_), .unit = "1", .type = CONING_STR, .section = (sec),          \
+    .offset = offsetof(S, f), .def = NAN, .flags = (flags_),                   \
+    .choices = (words), .maxlen = sizeof(((S *)0)->f), .doc = (doc_)           \
+  }
+
+/* A derived quantity (a double field of the params struct, written by
+ * derive()) and an output column; the _DISP forms give the display unit
+ * and the factor from SI (180/pi for rad -> deg). */
+#define CONING_DERIVED(S, f, name_, unit_, doc_)                               \
+  {                                                                            \
+    .name = (name_), .unit = (unit_), .disp = "", .scale = 1.0,                \
+    .offset = offsetof(S, f), .doc = (doc_)                                    \
+  }
+#define CONING_DERIVED_DISP(S, f, name_, unit_, disp_, scale_, doc_)           \
+  {                                                                            \
+    .name = (name_), .unit = (unit_), .disp = (disp_), .scale = (scale_),      \
+    .offset = offsetof(S, f), .doc = (doc_)                                    \
+  }
+#define CONING_OUTPUT(name_, unit_, doc_)                                      \
+  {                                                                            \
+    .name = (name_), .unit = (unit_), .disp = "", .scale = 1.0, .doc = (doc_)  \
+  }
+#define CONING_OUTPUT_DISP(name_, unit_, disp_, scale_, doc_)                  \
+  {                                                                            \
+    .name = (name_), .unit = (unit_), .disp = (disp_), .scale = (scale_),      \
+    .doc = (doc_)                                                              \
+  }
+
+/* Entries of a table, for .nparams = CONING_COUNT(params). */
+#define CONING_COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
 #ifdef __cplusplus
 }

@@ -114,6 +114,9 @@ int coning_csv_row_text(coning_csv *csv, const double v[], const char *text,
 int coning_csv_flush(coning_csv *csv, coning_err *err);
 int coning_csv_commit(coning_csv *csv, coning_err *err);
 void coning_csv_discard(coning_csv *csv);
+/* The end of a CSV: commit it if rc is CONING_OK, else discard it (csv may
+ * be NULL then); the final status (rc, or the commit's). */
+int coning_csv_end(coning_csv *csv, int rc, coning_err *err);
 
 /* v as the shortest decimal text that strtod() reads back to v exactly
  * (15, 16 or 17 significant digits); "nan", "inf", "-inf" otherwise.

@@ -26,20 +26,19 @@ typedef struct {
 
 static const coning_param settings[] = {
     CONING_RUN_PARAMS(sim_settings, run),
-    {"plots", "1", CONING_BOOL, CONING_SEC_SETTINGS,
-     offsetof(sim_settings, plots), 1, 0, 1, 0, NULL, 0, 0,
-     "write PNG and SVG plots of the main histories"},
-    {"rate_window", "1", CONING_INT, CONING_SEC_SETTINGS,
-     offsetof(sim_settings, rate_window), 6, 2, 100000, 0, NULL, 0, 0,
-     "nutation cycles in each local coning-rate fit"},
-    {"progress_every", "1", CONING_INT, CONING_SEC_SETTINGS,
-     offsetof(sim_settings, progress_every), 200, 1, 1e9, 0, NULL, 0, 0,
-     "samples between progress reports"},
-    {"cone_limit", "rad", CONING_REAL, CONING_SEC_SETTINGS,
-     offsetof(sim_settings, cone_limit), NAN, 0, M_PI, CONING_F_DERIVED_OK,
-     NULL, 0, 0,
-     "stop when the cone angle exceeds this (default: the model's validity "
-     "limit, e.g. 30 deg for small-angle equations; 0: never)"},
+    CONING_PARAM_BOOL(CONING_SEC_SETTINGS, sim_settings, plots, "plots", 1,
+                      "write PNG and SVG plots of the main histories"),
+    CONING_PARAM_INT(CONING_SEC_SETTINGS, sim_settings, rate_window,
+                     "rate_window", 6, 2, 100000,
+                     "nutation cycles in each local coning-rate fit"),
+    CONING_PARAM_INT(CONING_SEC_SETTINGS, sim_settings, progress_every,
+                     "progress_every", 200, 1, 1e9,
+                     "samples between progress reports"),
+    CONING_PARAM_REAL(
+        CONING_SEC_SETTINGS, sim_settings, cone_limit, "cone_limit", "rad", NAN,
+        0, M_PI, CONING_F_DERIVED_OK,
+        "stop when the cone angle exceeds this (default: the model's validity "
+        "limit, e.g. 30 deg for small-angle equations; 0: never)"),
 };
 
 typedef struct {
@@ -62,6 +61,7 @@ typedef struct {
   size_t nsamp;
   int wrote_error;
   double cone_limit; /* rad, 0: none */
+  void *ws;          /* the integrator's model workspace */
 } sim_ctx;
 
 static int sample(double t, const double y[], size_t dim, void *vc)
@@ -69,7 +69,7 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   (void)dim;
   sim_ctx *x = vc;
   const coning_model *m = x->c->model;
-  m->output(t, y, x->c->p, x->out);
+  m->output(t, y, x->c->p, x->ws, x->out);
   x->row[0] = t;
   for (size_t i = 0; i < x->nout; i++) {
     double v = x->out[i];
@@ -112,23 +112,17 @@ static int sample(double t, const double y[], size_t dim, void *vc)
 
 static void label_of(const coning_quantity *q, char *buf, size_t len)
 {
-  const char *u = q->disp && *q->disp ? q->disp : q->unit;
+  const char *u = coning_quantity_unit(q);
   if (!strcmp(u, "1"))
     snprintf(buf, len, "%s", q->name);
   else
     snprintf(buf, len, "%s (%s)", q->name, u);
 }
 
-/* Page title: the model and the deck it came from, so a plot on its own
- * says what it shows. */
-static const char *page_title(const coning_case *c, const char *what, char *buf,
-                              size_t len)
+/* the deck a case came from, for page titles (a sweep case has one) */
+static const char *deck_file(const coning_case *c)
 {
-  const char *f = c->deck ? coning_deck_file(c->deck) : NULL;
-  const char *b = f ? strrchr(f, '/') : NULL;
-  snprintf(buf, len, "%s: %s%s%s", c->model->name, what, f ? ", " : "",
-           f ? (b ? b + 1 : f) : "");
-  return buf;
+  return c->deck ? coning_deck_file(c->deck) : NULL;
 }
 
 static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
@@ -137,7 +131,8 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   coning_figure fig;
   memset(&fig, 0, sizeof fig);
   char ttl[200];
-  fig.title = page_title(x->c, "histories", ttl, sizeof ttl);
+  fig.title =
+      coning_plot_title(m->name, "histories", deck_file(x->c), ttl, sizeof ttl);
   const size_t cap = coning_plot_decim_cap(x->pd);
   double *cols = malloc(2 * cap * x->npl * sizeof *cols);
   if (!cols) return coning_errf(err, CONING_ENOMEM, "plot: out of memory");
@@ -212,16 +207,14 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
     double row[4] = {tt[k], cc[k], rr[k], tc[k]};
     rc = coning_csv_row(csv, row, err);
   }
-  if (!rc)
-    rc = coning_csv_commit(csv, err);
-  else
-    coning_csv_discard(csv);
+  rc = coning_csv_end(csv, rc, err);
   const sim_settings *s = x->s;
   if (!rc && s->plots) {
     coning_figure fig;
     memset(&fig, 0, sizeof fig);
     char ttl[200];
-    fig.title = page_title(x->c, "coning rate", ttl, sizeof ttl);
+    fig.title = coning_plot_title(m->name, "coning rate", deck_file(x->c), ttl,
+                                  sizeof ttl);
     fig.npanels = 2;
     fig.panel[0] = (coning_panel){.title = "cycle-mean cone angle",
                                   .xlabel = "t (s)",
@@ -253,7 +246,7 @@ static int sim_run(coning_job *job, coning_err *err)
   memset(&x, 0, sizeof x);
   x.c = c, x.s = s, x.job = job, x.err = err, x.nout = m->noutputs;
   x.cone_limit = isnan(s->cone_limit) ? m->cone_valid_max : s->cone_limit;
-  size_t dim = m->dim(c->p);
+  size_t dim = coning_model_dim(m, c->p);
   int rc = CONING_OK;
   double *buf = calloc(6 * (m->noutputs + 1) + 2 * dim, sizeof *buf);
   coning_integ *w = NULL;
@@ -267,6 +260,7 @@ static int sim_run(coning_job *job, coning_err *err)
     rc = err->code;
     goto out;
   }
+  x.ws = coning_integ_ws(w);
   if (m->cone_output >= 0 && m->phase_output >= 0 &&
       !(x.rate = coning_rate_alloc())) {
     rc = coning_errf(err, CONING_ENOMEM, "out of memory");
@@ -321,7 +315,7 @@ static int sim_run(coning_job *job, coning_err *err)
   cJSON_AddNumberToObject(js, "wall_s", st.wall_s);
   for (size_t i = 0; i < m->noutputs && x.nsamp; i++) {
     const coning_quantity *q = &m->outputs[i];
-    const char *u = q->disp && *q->disp ? q->disp : q->unit;
+    const char *u = coning_quantity_unit(q);
     char nm[128];
     snprintf(nm, sizeof nm, "%s_final", q->name);
     coning_summary_result(job->summary, nm, x.last[i] * q->scale, u, NULL);
@@ -353,10 +347,10 @@ static int sim_check(const coning_case *c, coning_err *err)
 {
   const coning_model *m = c->model;
   if (!m->rhs || !m->init || !m->output)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: analysis: model \"%s\" cannot be simulated (no "
-                       "equations of motion); use one of its analyses",
-                       coning_deck_file(c->deck), m->name);
+    return coning_errk(err, CONING_EINPUT, "analysis",
+                       "model \"%s\" cannot be simulated (no equations of "
+                       "motion); use one of its analyses",
+                       m->name);
   return CONING_OK;
 }
 
@@ -365,7 +359,7 @@ const coning_analysis coning_analysis_simulate = {
     .cite = "GSL odeiv2",
     .doc = "integrate the model; time series CSV, plots, coning rate",
     .settings = settings,
-    .nsettings = sizeof settings / sizeof settings[0],
+    .nsettings = CONING_COUNT(settings),
     .settings_size = sizeof(sim_settings),
     .models = NULL,
     .check = sim_check,

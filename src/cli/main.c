@@ -23,6 +23,7 @@
 #include <unistd.h>
 #include <cjson/cJSON.h>
 #include "coning/coning.h"
+#include "coning/clock.h"
 #ifdef CONING_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -31,8 +32,9 @@ static void usage(FILE *f)
 {
   fputs("usage: coning run DECK --out DIR [--set path.to.key=value]... "
         "[--quiet] [--threads N] [--resume] [--max-output SIZE]\n"
+        "         (--set 'path=[a, b]' sets a list)\n"
         "       coning check DECK [--set path.to.key=value]...\n"
-        "       coning models [NAME]\n"
+        "       coning models [NAME | --brief]\n"
         "       coning analyses\n"
         "       coning version\n",
         f);
@@ -43,17 +45,10 @@ typedef struct {
   int tty;
 } progress_state;
 
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static void progress(void *vp, double frac, const char *what)
 {
   progress_state *s = vp;
-  double t = now_s();
+  double t = coning_clock();
   if (t - s->last < 0.2 && frac < 1.0) return;
   s->last = t;
   const double el = t - s->t0;
@@ -409,7 +404,7 @@ static void force_end(watcher *w)
   if (w->out && coning_outdir_begun(w->out)) {
     cJSON *js = w->snapshot ? cJSON_Parse(w->snapshot) : NULL;
     if (!js) js = cJSON_CreateObject();
-    cJSON_AddNumberToObject(js, "wall_s", now_s() - w->t0);
+    cJSON_AddNumberToObject(js, "wall_s", coning_clock() - w->t0);
     cJSON_AddStringToObject(js, "status", "interrupted");
     cJSON_AddStringToObject(js, "error", msg);
     cJSON *it = cJSON_AddObjectToObject(js, "interrupted");
@@ -456,7 +451,7 @@ static void *watch(void *vp)
   unsigned char b;
   if (read_byte(w->fd[0], &b) || b == 0) return NULL; /* the job ended */
   w->signo = b;
-  w->t_sig = now_s();
+  w->t_sig = coning_clock();
   __atomic_store_n(&w->cancel, 1, __ATOMIC_RELAXED);
   if (!w->out) fprintf(stderr, "\nconing: %s: stopping\n", sig_name(b));
   struct pollfd p = {w->fd[0], POLLIN, 0};
@@ -614,14 +609,14 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
   memset(&pb, 0, sizeof pb);
   pthread_mutex_init(&pb.seen.mu, NULL);
   pb.seen.frac = -1;
-  pb.show = (progress_state){now_s(), 0, isatty(2)};
+  pb.show = (progress_state){coning_clock(), 0, isatty(2)};
   pb.print = !a->quiet && pb.show.tty && rank == 0;
   watcher w;
   memset(&w, 0, sizeof w);
   w.out = rank == 0 ? out : NULL;
   w.outdir = a->outdir;
   w.snapshot = cJSON_PrintUnformatted(coning_summary_json(sum));
-  w.t0 = now_s();
+  w.t0 = coning_clock();
   w.seen = &pb.seen;
   if (watch_start(&w))
     fprintf(stderr, "coning: warning: no signal handling (%s)\n",
@@ -635,7 +630,7 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
                     .resume = a->resume,
                     .mpi = mpi,
                     .cancel = &w.cancel};
-  const double t0 = now_s();
+  const double t0 = coning_clock();
   rc = coning_job_run(&job, err);
   watch_stop(&w); /* from here on no signal ends the run under us */
   free(w.snapshot);
@@ -658,7 +653,7 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
     goto done;
   }
   cJSON *js = coning_summary_json(sum);
-  cJSON_AddNumberToObject(js, "wall_s", now_s() - t0);
+  cJSON_AddNumberToObject(js, "wall_s", coning_clock() - t0);
   cJSON_AddStringToObject(js, "status", rc ? coning_err_name(rc) : "ok");
   if (rc) cJSON_AddStringToObject(js, "error", err->msg);
   coning_err werr;
@@ -697,6 +692,19 @@ int main(int argc, char **argv)
     return 64;
   }
   const char *cmd = argv[1];
+  const int info = !strcmp(cmd, "version") || !strcmp(cmd, "--version") ||
+                   !strcmp(cmd, "help") || !strcmp(cmd, "--help") ||
+                   !strcmp(cmd, "-h") || !strcmp(cmd, "analyses");
+  /* models takes one NAME or --brief; the others nothing: anything more is
+   * refused, not ignored */
+  const int nmax = !strcmp(cmd, "models") ? 1 : info ? 0 : argc;
+  if (argc - 2 > nmax || (nmax == 1 && argc == 3 && argv[2][0] == '-' &&
+                          strcmp(argv[2], "--brief"))) {
+    fprintf(stderr, "coning: %s: unexpected argument \"%s\"\n", cmd,
+            argv[2 + (argc - 2 > nmax ? nmax : 0)]);
+    usage(stderr);
+    return 64;
+  }
   if (!strcmp(cmd, "version") || !strcmp(cmd, "--version")) {
     printf("coning %s\n", coning_version());
     return 0;

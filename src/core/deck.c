@@ -22,6 +22,7 @@ struct coning_node {
 
 struct coning_deck {
   char *file;
+  char *base; /* directory of relative file names (NULL: the file's) */
   coning_node *root;
 };
 
@@ -480,6 +481,7 @@ int coning_deck_clone(coning_deck **out, const coning_deck *d, coning_err *err)
   *out = NULL;
   coning_deck *c = calloc(1, sizeof *c);
   if (!c || !(c->file = strdup(d->file)) ||
+      (d->base && !(c->base = strdup(d->base))) ||
       (d->root && !(c->root = node_clone(d->root)))) {
     coning_deck_free(c);
     return coning_errf(err, CONING_ENOMEM, "deck: out of memory");
@@ -493,10 +495,87 @@ void coning_deck_free(coning_deck *d)
   if (!d) return;
   node_free(d->root);
   free(d->file);
+  free(d->base);
   free(d);
 }
 
+int coning_deck_set_base(coning_deck *d, const char *dir, coning_err *err)
+{
+  char *b = dir ? strdup(dir) : NULL;
+  if (dir && !b) return coning_errf(err, CONING_ENOMEM, "deck: out of memory");
+  free(d->base);
+  d->base = b;
+  return CONING_OK;
+}
+
+const char *coning_deck_base(const coning_deck *d, char *buf, size_t len)
+{
+  if (d->base) return d->base;
+  const char *slash = strrchr(d->file, '/');
+  if (!slash) return NULL;
+  snprintf(buf, len, "%.*s", (int)(slash - d->file), d->file);
+  return buf;
+}
+
 /* ---- --set -------------------------------------------------------------- */
+
+/* A --set value has no place in the file: line 0 ("file:--set"), which
+ * also makes a file name in it relative to the working directory. */
+static void unplace(coning_node *n)
+{
+  n->line = n->col = 0;
+  for (size_t i = 0; i < n->n; i++) {
+    if (n->keys) unplace(n->keys[i]);
+    unplace(n->vals[i]);
+  }
+}
+
+/* The node a --set value stands for: a list when written in brackets
+ * ("[1, 0, 0]", items may carry units: ["2 deg", 0]), else the text as
+ * one quoted scalar. */
+static coning_node *set_value(const char *path, const char *value,
+                              coning_err *err)
+{
+  const char *v = value;
+  while (isspace((unsigned char)*v))
+    v++;
+  if (*v != '[') {
+    coning_node *n = node_new(CONING_NODE_SCALAR, 0, 0);
+    if (!n || !(n->text = strdup(value))) {
+      node_free(n);
+      coning_errf(err, CONING_ENOMEM, "--set: out of memory");
+      return NULL;
+    }
+    n->quoted = 1;
+    return n;
+  }
+  yaml_parser_t parser;
+  yaml_document_t doc;
+  if (!yaml_parser_initialize(&parser)) {
+    coning_errf(err, CONING_ENOMEM, "--set: cannot start the YAML parser");
+    return NULL;
+  }
+  yaml_parser_set_input_string(&parser, (const unsigned char *)v, strlen(v));
+  coning_node *n = NULL;
+  if (!yaml_parser_load(&parser, &doc)) {
+    coning_errf(err, CONING_EINPUT,
+                "--set %s: expected a list [a, b, ...], "
+                "got \"%s\" (%s)",
+                path, value, parser.problem ? parser.problem : "malformed");
+    yaml_parser_delete(&parser);
+    return NULL;
+  }
+  yaml_node_t *root = yaml_document_get_root_node(&doc);
+  if (!root || root->type != YAML_SEQUENCE_NODE)
+    coning_errf(err, CONING_EINPUT,
+                "--set %s: expected a list [a, b, ...], got \"%s\"", path,
+                value);
+  else if ((n = convert(&doc, root, "--set", 0, err)))
+    unplace(n);
+  yaml_document_delete(&doc);
+  yaml_parser_delete(&parser);
+  return n;
+}
 
 int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
                          coning_err *err)
@@ -531,13 +610,9 @@ int coning_deck_set_path(coning_deck *d, const char *path, const char *value,
         child = n->vals[i];
         break;
       }
-    if (!next) { /* the leaf: replace or add a scalar */
-      coning_node *v = node_new(CONING_NODE_SCALAR, 0, 0);
-      if (!v || !(v->text = strdup(value))) {
-        node_free(v);
-        return coning_errf(err, CONING_ENOMEM, "--set: out of memory");
-      }
-      v->quoted = 1;
+    if (!next) { /* the leaf: replace or add a value */
+      coning_node *v = set_value(path, value, err);
+      if (!v) return err ? err->code : CONING_EINPUT;
       if (child) {
         node_free(child);
         n->vals[i] = v;
@@ -655,8 +730,20 @@ const coning_node *coning_deck_get(const coning_deck *d, const char *path)
   const coning_node *n = d->root;
   char *save = NULL;
   for (char *p = strtok_r(buf, ".", &save); p && n;
-       p = strtok_r(NULL, ".", &save))
+       p = strtok_r(NULL, ".", &save)) {
+    char *br = strchr(p, '['); /* "w[1]": item 1 of the list w */
+    if (br) *br = '\0';
     n = coning_node_get(n, p);
+    while (br && n) {
+      char *end;
+      const unsigned long k = strtoul(br + 1, &end, 10);
+      if (*end != ']') return NULL;
+      n = coning_node_kind_of(n) == CONING_NODE_SEQ ? coning_node_item(n, k)
+          : k == 0 ? n /* a scalar is a list of one */
+                   : NULL;
+      br = end[1] == '[' ? end + 1 : NULL;
+    }
+  }
   return n;
 }
 
@@ -740,20 +827,37 @@ const char *coning_nearest(const char *key, const char *const *names)
 
 /* ---- binding ------------------------------------------------------------ */
 
+/* The structured fields of an error just formatted about node n and key
+ * (file, line and column of n, key, what was expected); returns rc. */
+static int placed(int rc, coning_err *err, const coning_deck *d,
+                  const coning_node *n, const char *key, const char *expected)
+{
+  coning_err_set_where(err, d->file, n ? n->line : 1, n ? n->col : 1);
+  coning_err_set_key(err, key);
+  if (expected) coning_err_set_expected(err, "%s", expected);
+  return rc;
+}
+
 int coning_node_real(const coning_deck *d, const coning_node *n,
                      const char *key, const coning_units *u,
                      const char *si_unit, double *v, coning_err *err)
 {
   char at[600];
+  char want[300];
+  snprintf(want, sizeof want, "a number with an optional unit of %s", si_unit);
   if (n->kind != CONING_NODE_SCALAR)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: %s: expected a number or a \"value unit\" string "
-                       "in %s, got a %s",
-                       coning_node_where(d, n, at, sizeof at), key, si_unit,
-                       n->kind == CONING_NODE_MAP ? "mapping" : "sequence");
+    return placed(
+        coning_errf(err, CONING_EINPUT,
+                    "%s: %s: expected a number or a \"value unit\" string "
+                    "in %s, got a %s",
+                    coning_node_where(d, n, at, sizeof at), key, si_unit,
+                    n->kind == CONING_NODE_MAP ? "mapping" : "sequence"),
+        err, d, n, key, want);
   if (coning_units_parse(u, n->text, si_unit, v, err) != CONING_OK)
-    return coning_err_prefix(
-        err, "%s: %s: ", coning_node_where(d, n, at, sizeof at), key);
+    return placed(
+        coning_err_prefix(
+            err, "%s: %s: ", coning_node_where(d, n, at, sizeof at), key),
+        err, d, n, key, err->expected[0] ? NULL : want);
   return CONING_OK;
 }
 
@@ -823,9 +927,11 @@ static int bind_one(const coning_deck *d, const coning_node *v,
     if (coning_node_real(d, v, key, u, q->unit, &x, err)) return err->code;
     if (!range_ok(q, x)) {
       range_text(q, rng, sizeof rng);
-      return coning_errf(err, CONING_EINPUT, "%s: %s: expected %s, got %g%s%s",
-                         at, key, rng, x, strcmp(q->unit, "1") ? " " : "",
-                         strcmp(q->unit, "1") ? q->unit : "");
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected %s, got %g%s%s", at, key, rng,
+                                x, strcmp(q->unit, "1") ? " " : "",
+                                strcmp(q->unit, "1") ? q->unit : ""),
+                    err, d, v, key, rng);
     }
     *(double *)(base + q->offset) = x;
     return CONING_OK;
@@ -836,13 +942,17 @@ static int bind_one(const coning_deck *d, const coning_node *v,
     errno = 0;
     long x = s ? strtol(s, &end, 10) : 0;
     if (!s || !*s || *end || errno || x < -2147483647L || x > 2147483647L)
-      return coning_errf(
-          err, CONING_EINPUT, "%s: %s: expected an integer, got %s", at, key,
-          s ? coning_err_excerpt(s, ex, sizeof ex) : "a mapping or sequence");
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected an integer, got %s", at, key,
+                                s ? coning_err_excerpt(s, ex, sizeof ex)
+                                  : "a mapping or sequence"),
+                    err, d, v, key, "an integer");
     if (!range_ok(q, (double)x)) {
       range_text(q, rng, sizeof rng);
-      return coning_errf(err, CONING_EINPUT, "%s: %s: expected %s, got %ld", at,
-                         key, rng, x);
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected %s, got %ld", at, key, rng,
+                                x),
+                    err, d, v, key, rng);
     }
     *(int *)(base + q->offset) = (int)x;
     return CONING_OK;
@@ -851,9 +961,12 @@ static int bind_one(const coning_deck *d, const coning_node *v,
     const char *s = coning_node_text(v);
     int b;
     if (!s || parse_bool(s, &b))
-      return coning_errf(
-          err, CONING_EINPUT, "%s: %s: expected true or false, got %s", at, key,
-          s ? coning_err_excerpt(s, ex, sizeof ex) : "a mapping or sequence");
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected true or false, got %s", at,
+                                key,
+                                s ? coning_err_excerpt(s, ex, sizeof ex)
+                                  : "a mapping or sequence"),
+                    err, d, v, key, "true or false");
     *(int *)(base + q->offset) = b;
     return CONING_OK;
   }
@@ -861,42 +974,49 @@ static int bind_one(const coning_deck *d, const coning_node *v,
     const char *s = coning_node_text(v);
     int k = s ? choice_index(q->choices, s) : -1;
     if (k < 0)
-      return coning_errf(
-          err, CONING_EINPUT, "%s: %s: expected one of %s, got %s", at, key,
-          q->choices,
-          s ? coning_err_excerpt(s, ex, sizeof ex) : "a mapping or sequence");
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected one of %s, got %s", at, key,
+                                q->choices,
+                                s ? coning_err_excerpt(s, ex, sizeof ex)
+                                  : "a mapping or sequence"),
+                    err, d, v, key, q->choices);
     *(int *)(base + q->offset) = k;
     return CONING_OK;
   }
   case CONING_STR: {
     const char *s = coning_node_text(v);
     if (!s)
-      return coning_errf(err, CONING_EINPUT, "%s: %s: expected a string", at,
-                         key);
+      return placed(
+          coning_errf(err, CONING_EINPUT, "%s: %s: expected a string", at, key),
+          err, d, v, key, "a string");
     if (strlen(s) >= q->maxlen)
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: %s: expected at most %zu characters", at, key,
-                         q->maxlen - 1);
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected at most %zu characters", at,
+                                key, q->maxlen - 1),
+                    err, d, v, key, "a shorter string");
     /* "" is no value: `appendage: ""` read as the built-in default */
     if (!s[0])
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: %s: expected a non-empty string (leave the key "
-                         "out for the default)",
-                         at, key);
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected a non-empty string (leave "
+                                "the key out for the default)",
+                                at, key),
+                    err, d, v, key, "a non-empty string");
     /* a file named in a deck file is relative to that deck's directory
      * (so a deck runs from any working directory); one given by --set
      * (line 0) is relative to the working directory, as on a command
-     * line; "scheme:..." names (builtin:baseline) are not paths */
-    const char *slash = d ? strrchr(d->file, '/') : NULL;
-    if ((q->flags & CONING_F_PATH) && v->line > 0 && s[0] != '/' && slash &&
-        !is_scheme(s)) {
-      const int dl = (int)(slash - d->file);
-      if ((size_t)snprintf(base + q->offset, q->maxlen, "%.*s/%s", dl, d->file,
-                           s) >= q->maxlen)
-        return coning_errf(err, CONING_EINPUT,
-                           "%s: %s: file name too long with the deck's "
-                           "directory (at most %zu characters)",
-                           at, key, q->maxlen - 1);
+     * line; "scheme:..." names (builtin:baseline) and the words the table
+     * lists in choices ("none") are not paths */
+    char dirbuf[4096];
+    const char *dir = d ? coning_deck_base(d, dirbuf, sizeof dirbuf) : NULL;
+    if ((q->flags & CONING_F_PATH) && v->line > 0 && s[0] != '/' && dir &&
+        !is_scheme(s) && !(q->choices && choice_index(q->choices, s) >= 0)) {
+      if ((size_t)snprintf(base + q->offset, q->maxlen, "%s/%s", dir, s) >=
+          q->maxlen)
+        return placed(coning_errf(err, CONING_EINPUT,
+                                  "%s: %s: file name too long with the deck's "
+                                  "directory (at most %zu characters)",
+                                  at, key, q->maxlen - 1),
+                      err, d, v, key, "a shorter file name");
       return CONING_OK;
     }
     strcpy(base + q->offset, s);
@@ -906,14 +1026,16 @@ static int bind_one(const coning_deck *d, const coning_node *v,
     double *dst = (double *)(base + q->offset);
     size_t n = v->kind == CONING_NODE_SEQ ? v->n : 1;
     if (v->kind == CONING_NODE_MAP)
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: %s: expected a list of values in %s, got a "
-                         "mapping",
-                         at, key, q->unit);
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected a list of values in %s, got "
+                                "a mapping",
+                                at, key, q->unit),
+                    err, d, v, key, "a list of values");
     if (n > q->maxlen)
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: %s: expected at most %zu values, got %zu", at,
-                         key, q->maxlen, n);
+      return placed(coning_errf(err, CONING_EINPUT,
+                                "%s: %s: expected at most %zu values, got %zu",
+                                at, key, q->maxlen, n),
+                    err, d, v, key, "fewer values");
     for (size_t i = 0; i < n; i++) {
       const coning_node *it = v->kind == CONING_NODE_SEQ ? v->vals[i] : v;
       char ki[340];
@@ -922,11 +1044,12 @@ static int bind_one(const coning_deck *d, const coning_node *v,
         return err->code;
       if (!range_ok(q, dst[i])) {
         range_text(q, rng, sizeof rng);
-        return coning_errf(err, CONING_EINPUT,
-                           "%s: %s: expected %s, got %g%s%s",
-                           coning_node_where(d, it, at, sizeof at), ki, rng,
-                           dst[i], strcmp(q->unit, "1") ? " " : "",
-                           strcmp(q->unit, "1") ? q->unit : "");
+        return placed(coning_errf(err, CONING_EINPUT,
+                                  "%s: %s: expected %s, got %g%s%s",
+                                  coning_node_where(d, it, at, sizeof at), ki,
+                                  rng, dst[i], strcmp(q->unit, "1") ? " " : "",
+                                  strcmp(q->unit, "1") ? q->unit : ""),
+                      err, d, it, ki, rng);
       }
     }
     *(size_t *)(base + q->count_offset) = n;
@@ -944,9 +1067,10 @@ int coning_deck_bind(const coning_deck *d, const coning_node *map,
   char at[600];
   char *base = dst;
   if (map && map->kind != CONING_NODE_MAP)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: %s: expected a mapping of key: value",
-                       coning_node_where(d, map, at, sizeof at), path);
+    return placed(coning_errf(err, CONING_EINPUT,
+                              "%s: %s: expected a mapping of key: value",
+                              coning_node_where(d, map, at, sizeof at), path),
+                  err, d, map, path, "a mapping of key: value");
   for (size_t i = 0; map && i < map->n; i++) {
     const char *key = map->keys[i]->text;
     const coning_param *q = coning_param_find(tab, n, section, key);
@@ -958,16 +1082,19 @@ int coning_deck_bind(const coning_deck *d, const coning_node *map,
       names[m] = NULL;
       const char *near = coning_nearest(key, names);
       coning_node_where(d, map->keys[i], at, sizeof at);
+      char full[300];
+      snprintf(full, sizeof full, "%s.%s", path, key);
       if (near)
-        return coning_errf(err, CONING_EINPUT,
-                           "%s: %s.%s: unknown key (did you mean \"%s\"?)", at,
-                           path, key, near);
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: %s.%s: unknown key (valid keys: see `coning "
-                         "%s`)",
-                         at, path, key,
-                         section == CONING_SEC_SETTINGS ? "analyses"
-                                                        : "models");
+        coning_errf(err, CONING_EINPUT,
+                    "%s: %s: unknown key (did you mean \"%s\"?)", at, full,
+                    near);
+      else
+        coning_errf(err, CONING_EINPUT,
+                    "%s: %s: unknown key (valid keys: see `coning %s`)", at,
+                    full,
+                    section == CONING_SEC_SETTINGS ? "analyses" : "models");
+      return placed(err->code, err, d, map->keys[i], full,
+                    "a key of the table");
     }
     if (bind_one(d, map->vals[i], path, q, u, base, err)) return err->code;
   }
@@ -980,11 +1107,13 @@ int coning_deck_bind(const coning_deck *d, const coning_node *map,
         coning_node_where(d, map, at, sizeof at);
       else
         snprintf(at, sizeof at, "%s:1:1", d->file);
-      return coning_errf(err, CONING_EINPUT,
-                         "%s: %s.%s: missing required parameter (expected %s "
-                         "in %s)",
-                         at, path, q->key, q->doc,
-                         strcmp(q->unit, "1") ? q->unit : "dimensionless");
+      char full[300];
+      snprintf(full, sizeof full, "%s.%s", path, q->key);
+      coning_errf(err, CONING_EINPUT,
+                  "%s: %s: missing required parameter (expected %s in %s)", at,
+                  full, q->doc,
+                  strcmp(q->unit, "1") ? q->unit : "dimensionless");
+      return placed(err->code, err, d, map, full, q->doc);
     }
   }
   return CONING_OK;

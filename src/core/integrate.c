@@ -17,18 +17,19 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include "coning/dop853.h"
 #include "coning/integrate.h"
+#include "coning/clock.h"
 
 /* dop853's tolerances are the deck's divided by this (see _alloc) */
 #define DOP853_TOL_SCALE 16.0
 
 struct coning_integ {
   const coning_model *m;
-  void *p;
+  const void *p;
+  void *ws; /* the model's workspace (NULL: none) */
   coning_integ_opts o;
   size_t dim;
   gsl_odeiv2_system sys;
@@ -46,21 +47,14 @@ typedef struct {
   int stiff, explicit_rk;
 } method;
 
-static const method methods[] = {
-    {"dop853", NULL, 0, 1},
-    {"rk8pd", &gsl_odeiv2_step_rk8pd, 0, 1},
-    {"rkf45", &gsl_odeiv2_step_rkf45, 0, 1},
-    {"rkck", &gsl_odeiv2_step_rkck, 0, 1},
-    {"rk4", &gsl_odeiv2_step_rk4, 0, 1},
-    {"rk2", &gsl_odeiv2_step_rk2, 0, 1},
-    {"msadams", &gsl_odeiv2_step_msadams, 0, 0},
-    {"rk4imp", &gsl_odeiv2_step_rk4imp, 1, 0},
-    {"rk2imp", &gsl_odeiv2_step_rk2imp, 1, 0},
-    {"rk1imp", &gsl_odeiv2_step_rk1imp, 1, 0},
-    {"bsimp", &gsl_odeiv2_step_bsimp, 1, 0},
-    {"msbdf", &gsl_odeiv2_step_msbdf, 1, 0},
-};
-enum { NMETHODS = sizeof methods / sizeof methods[0] };
+/* auto first (resolved in _alloc), dop853, then GSL's: the order of
+ * CONING_INTEG_CHOICES, whose index a deck's enum row stores */
+#define METHOD_ROW(n, stiff, rk) {#n, &gsl_odeiv2_step_##n, stiff, rk},
+static const method methods[] = {{"auto", NULL, 0, 1},
+                                 {"dop853", NULL, 0, 1},
+                                 CONING_INTEG_GSL_METHODS(METHOD_ROW)};
+#undef METHOD_ROW
+enum { NMETHODS = CONING_COUNT(methods) };
 
 static const method *method_find(const char *name)
 {
@@ -71,7 +65,7 @@ static const method *method_find(const char *name)
 
 int coning_integ_method_known(const char *name)
 {
-  return !strcmp(name, "auto") || method_find(name) != NULL;
+  return method_find(name) != NULL;
 }
 
 int coning_integ_method_stiff(const char *name)
@@ -82,8 +76,12 @@ int coning_integ_method_stiff(const char *name)
 
 const char *coning_integ_methods(void)
 {
-  return "auto|dop853|rk8pd|rkf45|rkck|rk4|rk2|msadams|rk4imp|rk2imp|rk1imp|"
-         "bsimp|msbdf";
+  return CONING_INTEG_CHOICES;
+}
+
+const char *coning_integ_method_name(int k)
+{
+  return k >= 0 && k < (int)NMETHODS ? methods[k].name : NULL;
 }
 
 void coning_integ_opts_default(coning_integ_opts *o)
@@ -98,7 +96,7 @@ static int rhs_wrap(double t, const double y[], double f[], void *vw)
 {
   coning_integ *w = vw;
   w->nfev++;
-  return w->m->rhs(t, y, f, w->p);
+  return w->m->rhs(t, y, f, w->p, w->ws);
 }
 
 /* Forward differences for the stiff methods when the model has no jac:
@@ -109,17 +107,17 @@ static int jac_wrap(double t, const double y[], double *dfdy, double dfdt[],
 {
   coning_integ *w = vw;
   w->njev++;
-  if (w->m->jac) return w->m->jac(t, y, dfdy, dfdt, w->p);
+  if (w->m->jac) return w->m->jac(t, y, dfdy, dfdt, w->p, w->ws);
   const size_t n = w->dim;
   const double sq = 1.4901161193847656e-08; /* sqrt(DBL_EPSILON) */
-  int st = w->m->rhs(t, y, w->f0, w->p);
+  int st = w->m->rhs(t, y, w->f0, w->p, w->ws);
   w->nfev++;
   if (st) return st;
   memcpy(w->fd, y, n * sizeof *y);
   for (size_t j = 0; j < n; j++) {
     double hj = sq * fmax(fabs(y[j]), 1.0);
     w->fd[j] = y[j] + hj;
-    st = w->m->rhs(t, w->fd, w->f1, w->p);
+    st = w->m->rhs(t, w->fd, w->f1, w->p, w->ws);
     w->nfev++;
     w->fd[j] = y[j];
     if (st) return st;
@@ -127,7 +125,7 @@ static int jac_wrap(double t, const double y[], double *dfdy, double dfdt[],
       dfdy[i * n + j] = (w->f1[i] - w->f0[i]) / hj;
   }
   double ht = sq * fmax(fabs(t), 1.0);
-  st = w->m->rhs(t + ht, y, w->f1, w->p);
+  st = w->m->rhs(t + ht, y, w->f1, w->p, w->ws);
   w->nfev++;
   if (st) return st;
   for (size_t i = 0; i < n; i++)
@@ -138,6 +136,7 @@ static int jac_wrap(double t, const double y[], double *dfdy, double dfdt[],
 void coning_integ_free(coning_integ *w)
 {
   if (!w) return;
+  coning_model_ws_free(w->m, w->ws);
   if (w->drv) gsl_odeiv2_driver_free(w->drv);
   if (w->s_out) gsl_odeiv2_step_free(w->s_out);
   coning_dop853_free(w->dp);
@@ -178,7 +177,7 @@ static int stepper_alloc(coning_integ *w, const method *me, double h0,
   return CONING_OK;
 }
 
-coning_integ *coning_integ_alloc(const coning_model *m, void *p,
+coning_integ *coning_integ_alloc(const coning_model *m, const void *p,
                                  const coning_integ_opts *o, coning_err *err)
 {
   /* auto: the model's own choice, else dop853 (samples from its
@@ -221,9 +220,13 @@ coning_integ *coning_integ_alloc(const coning_model *m, void *p,
   if (!w) goto nomem;
   w->m = m;
   w->p = p;
+  if (m->ws_alloc && !(w->ws = m->ws_alloc(p, err))) {
+    coning_integ_free(w);
+    return NULL;
+  }
   w->o = *o;
   w->o.method = me->name;
-  w->dim = m->dim(p);
+  w->dim = coning_model_dim(m, p);
   w->explicit_rk = me->explicit_rk;
   w->sys.function = rhs_wrap;
   w->sys.jacobian = jac_wrap;
@@ -251,11 +254,25 @@ nomem:
   return NULL;
 }
 
-static double now_s(void)
+int coning_integ_set_params(coning_integ *w, const void *p, coning_err *err)
 {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+  if (coning_model_dim(w->m, p) != w->dim)
+    return coning_errf(err, CONING_EINPUT,
+                       "integration: new parameters change the state "
+                       "dimension (%zu to %zu): allocate a new integrator",
+                       w->dim, coning_model_dim(w->m, p));
+  void *ws = NULL;
+  if (w->m->ws_alloc && !(ws = w->m->ws_alloc(p, err)))
+    return err && err->code ? err->code : CONING_ENOMEM;
+  coning_model_ws_free(w->m, w->ws);
+  w->ws = ws;
+  w->p = p;
+  return CONING_OK;
+}
+
+void *coning_integ_ws(const coning_integ *w)
+{
+  return w->ws;
 }
 
 static int all_finite(const double *y, size_t n)
@@ -355,13 +372,16 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
   coning_integ_stats local;
   if (!st) st = &local;
   memset(st, 0, sizeof *st);
-  const double wall0 = now_s();
+  const double wall0 = coning_clock();
   const coning_integ_opts *o = &w->o;
   const size_t n = w->dim;
   double *y = w->y;
   memcpy(y, y0, n * sizeof *y);
   w->nfev = w->njev = 0;
   stepper_reset(w);
+  /* the run-time state of the model (held controller outputs, filters)
+   * starts afresh at t0 of every run */
+  coning_model_ws_reset(w->m, w->p, w->ws, o->t0);
   /* dop853 picks its own first step (Hairer's algorithm) when h0 is 0 */
   double t = o->t0, h = o->h0 > 0 ? o->h0
                         : w->dp   ? 0.0
@@ -381,7 +401,8 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
   }
   unsigned long k = 1;
   double next_s = o->dt_out > 0 ? o->t0 + o->dt_out : INFINITY;
-  double next_ev = w->m->next_event ? w->m->next_event(w->p, t) : INFINITY;
+  double next_ev =
+      w->m->next_event ? w->m->next_event(w->p, w->ws, t) : INFINITY;
   /* Two sample times closer than this are the same (round-off of k*dt). */
   const double tie = 1e-12 * fmax(fabs(o->t_end), 1.0);
 
@@ -437,11 +458,11 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
       next_s = o->t0 + (double)(++k) * o->dt_out;
     }
     if (t >= next_ev) {
-      if (w->m->apply_event && (rc = w->m->apply_event(w->p, t, y, err)))
+      if (w->m->apply_event && (rc = w->m->apply_event(w->p, w->ws, t, y, err)))
         goto done;
       st->nevents++;
       stepper_reset(w);
-      next_ev = w->m->next_event(w->p, t);
+      next_ev = w->m->next_event(w->p, w->ws, t);
     }
   }
   /* t_end itself, if the grid did not land there */
@@ -455,7 +476,7 @@ done:
   st->h = h;
   st->nfev = w->nfev;
   st->njev = w->njev;
-  st->wall_s = now_s() - wall0;
+  st->wall_s = coning_clock() - wall0;
   st->method = o->method;
   if (y_end) memcpy(y_end, y, n * sizeof *y);
   return rc;

@@ -1,6 +1,9 @@
-/* src/core/model.c -- parameter-table helpers shared by every model. */
+/* src/core/model.c -- parameter-table helpers shared by every model, the
+ * case's store of immutable data and workspaces outside an integrator. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+#include <gsl/gsl_errno.h>
 #include "coning/model.h"
 
 const coning_param *coning_param_find(const coning_param *tab, size_t n,
@@ -34,4 +37,132 @@ void coning_params_defaults(const coning_param *tab, size_t n, void *dst)
       break;
     }
   }
+}
+
+/* ---- the case's store of immutable data ---------------------------------- */
+
+typedef struct {
+  void *obj;
+  void (*free_fn)(void *);
+} held;
+
+struct coning_store {
+  held *v;
+  size_t n, cap;
+};
+
+coning_store *coning_store_alloc(void)
+{
+  return calloc(1, sizeof(coning_store));
+}
+
+void coning_store_free(coning_store *s)
+{
+  if (!s) return;
+  for (size_t i = s->n; i-- > 0;) /* last in, first out */
+    s->v[i].free_fn(s->v[i].obj);
+  free(s->v);
+  free(s);
+}
+
+int coning_store_add(coning_store *s, void *obj, void (*free_fn)(void *),
+                     coning_err *err)
+{
+  if (s && s->n == s->cap) {
+    const size_t cap = s->cap ? 2 * s->cap : 8;
+    held *v = realloc(s->v, cap * sizeof *v);
+    if (v) s->v = v, s->cap = cap;
+  }
+  if (!s || s->n == s->cap) {
+    free_fn(obj);
+    return coning_errf(err, CONING_ENOMEM,
+                       s ? "out of memory keeping loaded data"
+                         : "no store to keep loaded data in (derive() needs a "
+                           "context with a store)");
+  }
+  s->v[s->n++] = (held){obj, free_fn};
+  return CONING_OK;
+}
+
+/* ---- workspaces outside an integrator ------------------------------------ */
+
+int coning_model_ws_alloc(const coning_model *m, const void *p, void **ws,
+                          coning_err *err)
+{
+  *ws = NULL;
+  if (!m->ws_alloc) return CONING_OK;
+  if (!(*ws = m->ws_alloc(p, err)))
+    return err && err->code ? err->code : CONING_ENOMEM;
+  coning_model_ws_reset(m, p, *ws, 0.0);
+  return CONING_OK;
+}
+
+void coning_model_ws_free(const coning_model *m, void *ws)
+{
+  if (ws && m->ws_free) m->ws_free(ws);
+}
+
+void coning_model_ws_reset(const coning_model *m, const void *p, void *ws,
+                           double t0)
+{
+  if (m->reset) m->reset(p, ws, t0);
+}
+
+int coning_model_derive(const coning_model *m, void *p, coning_err *err)
+{
+  const coning_derive_ctx ctx = {NULL, NULL};
+  return m->derive ? m->derive(p, &ctx, err) : CONING_OK;
+}
+
+size_t coning_model_dim(const coning_model *m, const void *p)
+{
+  return m->dim ? m->dim(p) : m->nstate;
+}
+
+int coning_rhs_status(const double f[], size_t n)
+{
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(f[i])) return GSL_EBADFUNC;
+  return GSL_SUCCESS;
+}
+
+const char *coning_quantity_unit(const coning_quantity *q)
+{
+  return q->disp && *q->disp ? q->disp : q->unit;
+}
+
+int coning_model_csv_open(coning_outdir *o, const char *name,
+                          const coning_model *m, size_t n, coning_csv **csv,
+                          coning_err *err)
+{
+  const char **names = malloc((n + 1) * sizeof *names);
+  const char **units = malloc((n + 1) * sizeof *units);
+  int rc = CONING_OK;
+  if (!names || !units || n > m->noutputs)
+    rc = n > m->noutputs
+             ? coning_errf(err, CONING_EINPUT,
+                           "%s: %zu output columns asked for, it has %zu",
+                           m->name, n, m->noutputs)
+             : coning_errf(err, CONING_ENOMEM, "out of memory");
+  if (!rc) {
+    names[0] = "t", units[0] = "s";
+    for (size_t i = 0; i < n; i++) {
+      names[1 + i] = m->outputs[i].name;
+      units[1 + i] = coning_quantity_unit(&m->outputs[i]);
+    }
+    rc = coning_csv_open(o, name, n + 1, names, units, csv, err);
+  }
+  free(names);
+  free(units);
+  return rc;
+}
+
+int coning_model_csv_row(coning_csv *csv, const coning_model *m, size_t n,
+                         double t, const double out[], double row[],
+                         coning_err *err)
+{
+  row[0] = t;
+  for (size_t i = 0; i < n; i++)
+    row[1 + i] = out[i] * m->outputs[i].scale;
+  return coning_csv_row(csv, row, err);
 }

@@ -2,20 +2,88 @@
  *
  * One figure is drawn twice, with pngcairo and svgcairo, each into a
  * temporary that is renamed into place (coning_outfile). PLplot's stream
- * state is process-wide: call from one thread only. */
+ * state is process-wide: call from one thread only.
+ *
+ * The library never exits or prints: PLplot's fatal errors (plexit) end in
+ * exit() after calling the handler plsexit installs, whatever it returns,
+ * so the handler jumps back out of PLplot to the guarded draw, which
+ * reports the message as an error; its warnings (plabort) are kept for the
+ * error message instead of printed. PLplot writes to a stream we opened
+ * (plsfile), not to a name it would open itself (and, failing, prompt for
+ * another on stdin). */
 #include <float.h>
 #include <math.h>
+#include <setjmp.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <plplot.h>
 #include "coning/plot.h"
+#include "core/plot_impl.h"
+
+/* The guard of the draw in progress on this thread. The handlers PLplot
+ * calls take no context argument, so the way back to the guard is the one
+ * piece of thread state here; PLplot itself is process-wide, and plots are
+ * drawn from one thread (see plot.h). */
+typedef struct {
+  jmp_buf back;
+  char msg[256];
+  PLINT code;      /* plabort sets it ... */
+  char text[1024]; /* ... and writes here instead of stderr (plsError) */
+} guard;
+static _Thread_local guard *active;
+
+static int exit_handler(PLCHAR_VECTOR msg)
+{
+  if (active) {
+    snprintf(active->msg, sizeof active->msg, "%s", msg ? msg : "");
+    longjmp(active->back, 1);
+  }
+  return 1; /* no guard: PLplot exits, as it would have anyway */
+}
+
+static void abort_handler(PLCHAR_VECTOR msg)
+{
+  if (active && !active->msg[0])
+    snprintf(active->msg, sizeof active->msg, "%s", msg ? msg : "");
+}
+
+int coning_plot_guarded(void (*draw)(void *), void *ctx, coning_err *err)
+{
+  guard g;
+  g.msg[0] = g.text[0] = '\0';
+  g.code = 0;
+  guard *const outer = active;
+  active = &g;
+  plsexit(exit_handler);
+  plsabort(abort_handler);
+  plsError(&g.code, g.text);
+  if (setjmp(g.back) == 0) {
+    draw(ctx);
+    plsError(NULL, NULL);
+    active = outer;
+    if (g.msg[0] || g.code) /* a warning: the plot may be incomplete */
+      return coning_errf(err, CONING_EINTERNAL, "plot: PLplot: %s",
+                         g.msg[0] ? g.msg : "error");
+    return CONING_OK;
+  }
+  /* back from a fatal error: end the half-drawn stream, once */
+  if (setjmp(g.back) == 0) plend1();
+  plsError(NULL, NULL);
+  active = outer;
+  return coning_errf(err, CONING_EINTERNAL, "plot: PLplot failed: %s",
+                     g.msg[0] ? g.msg : "unknown error");
+}
 
 /* Colour map 0: white background, black axes, then a palette that stays
- * distinguishable in print. */
+ * distinguishable in print; 11-14 the fills (CONING_PLOT_FILL, _WARN) and
+ * their darker legend text. */
 static const int palette[][3] = {
     {255, 255, 255}, {0, 0, 0},       {31, 119, 180},  {214, 39, 40},
     {44, 160, 44},   {255, 127, 14},  {148, 103, 189}, {140, 86, 75},
-    {227, 119, 194}, {127, 127, 127}, {188, 189, 34}};
+    {227, 119, 194}, {127, 127, 127}, {188, 189, 34},  {204, 235, 197},
+    {0, 109, 44},    {253, 208, 162}, {166, 54, 3}};
 
 /* ---- decimation: first/min/max/last per bin -----------------------------
  * A record per (bin, series): the first, lowest, highest and last point
@@ -196,7 +264,7 @@ static int span_decades(const coning_panel *p, int y)
 static size_t decimate_series(const coning_series *se, int logy, double *bx,
                               double *by)
 {
-  if (se->style == 1 || se->n <= 4 * (size_t)CONING_PLOT_DECIM_BINS) return 0;
+  if (se->n <= 4 * (size_t)CONING_PLOT_DECIM_BINS) return 0;
   double x0 = INFINITY, x1 = -INFINITY, prev = -INFINITY;
   for (size_t i = 0; i < se->n; i++) {
     const double x = se->x[i];
@@ -224,7 +292,8 @@ static size_t decimate_series(const coning_series *se, int logy, double *bx,
  * title can span the whole width. (c0, r0)-(c1, r1): the panel's cell in
  * normalised page coordinates. */
 static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
-                       double r1, int grid, double cs, double *bx, double *by)
+                       double r1, int grid, double cs, double W, double H,
+                       double *bx, double *by)
 {
   coning_panel copy = *pin;
   const coning_panel *p = &copy;
@@ -236,6 +305,19 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
   plvpor(c0 + (grid ? 0.14 : 0.1) * cw, c0 + 0.95 * cw, r0 + 0.17 * ch,
          r0 + 0.85 * ch);
   panel_limits(p, &x0, &x1, &y0, &y1);
+  if (p->equal && !p->logx && !p->logy) {
+    /* widen one range about its middle so that a unit is as long on both
+     * axes (pixels of the viewport set above) */
+    const double pw = (0.95 - (grid ? 0.14 : 0.1)) * cw * W, ph = 0.68 * ch * H;
+    const double sx = pw / (x1 - x0), sy = ph / (y1 - y0);
+    if (sx > sy) {
+      const double m = 0.5 * (x0 + x1), hw = 0.5 * pw / sy;
+      x0 = m - hw, x1 = m + hw;
+    } else {
+      const double m = 0.5 * (y0 + y1), hh = 0.5 * ph / sx;
+      y0 = m - hh, y1 = m + hh;
+    }
+  }
   plwind(x0, x1, y0, y1);
   plcol0(1);
   plschr(0, 0.9 * cs);
@@ -248,7 +330,15 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
         p->title ? p->title : "");
   for (size_t s = 0; s < p->nseries; s++) {
     const coning_series *se = &p->series[s];
-    size_t m = p->logx ? 0 : decimate_series(se, p->logy, bx, by);
+    const int style = se->style & 15, color = se->style >> 4;
+    const int fill =
+        style == CONING_PLOT_FILL || style == CONING_PLOT_FILL_WARN;
+    const int warn = style == CONING_PLOT_FILL_WARN;
+    /* lines (not points, not filled polygons) are decimated to the plot's
+     * resolution */
+    size_t m = p->logx || style == 1 || fill
+                   ? 0
+                   : decimate_series(se, p->logy, bx, by);
     if (m == 0)
       for (size_t i = 0; i < se->n; i++) {
         double x = tr(se->x[i], p->logx), y = tr(se->y[i], p->logy);
@@ -257,14 +347,19 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
         by[m] = y;
         m++;
       }
-    plcol0((PLINT)(2 + s % 9));
-    pllsty(se->style == 2 ? 2 : 1);
+    plcol0(fill        ? (warn ? 13 : 11)
+           : color > 0 ? (PLINT)color
+                       : (PLINT)(2 + s % 9));
+    pllsty(style == 2 ? 2 : 1);
     plwidth(1.5);
-    if (se->style == 1)
+    if (style == 1)
       plpoin((PLINT)m, bx, by, 17);
+    else if (fill && m > 2)
+      plfill((PLINT)m, bx, by);
     else if (m > 1)
       plline((PLINT)m, bx, by);
     pllsty(1);
+    if (fill) plcol0(warn ? 14 : 12); /* legend text darker than the fill */
     if (se->label && p->nseries > 1) {
       /* legend: a short text list in a corner, in the series colour */
       const int left = p->legend == CONING_LEGEND_TOP_LEFT ||
@@ -280,7 +375,7 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
   }
 }
 
-static int draw(const coning_figure *fig, const char *dev, const char *out,
+static int draw(const coning_figure *fig, const char *dev, FILE *out,
                 double *bx, double *by)
 {
   size_t np = fig->npanels ? fig->npanels : 1;
@@ -289,7 +384,7 @@ static int draw(const coning_figure *fig, const char *dev, const char *out,
   int h = fig->height ? fig->height : (int)(300 * nrow + 40);
   plsstrm(0);
   plsdev(dev);
-  plsfnam(out);
+  plsfile(out); /* PLplot closes it at plend1 */
   plscmap0n(16);
   for (int i = 0; i < (int)(sizeof palette / sizeof *palette); i++)
     plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
@@ -307,7 +402,8 @@ static int draw(const coning_figure *fig, const char *dev, const char *out,
     const double rh = top / (double)nrow;
     draw_panel(&fig->panel[i], (double)c / (double)ncol,
                (double)(c + 1) / (double)ncol, top - (double)(r + 1) * rh,
-               top - (double)r * rh, ncol > 1, cs, bx, by);
+               top - (double)r * rh, ncol > 1, cs, (double)w, (double)h, bx,
+               by);
   }
   if (fig->title) {
     plvpor(0.0, 1.0, 0.0, 1.0);
@@ -416,6 +512,19 @@ void coning_plot_fit_legends(coning_figure *f)
     fit_panel(&f->panel[i], wfrac);
 }
 
+typedef struct {
+  const coning_figure *fig;
+  const char *dev;
+  FILE *out;
+  double *bx, *by;
+} draw_args;
+
+static void draw_guarded(void *vp)
+{
+  draw_args *a = vp;
+  draw(a->fig, a->dev, a->out, a->bx, a->by);
+}
+
 int coning_plot_write(const coning_figure *fig, coning_outdir *o,
                       const char *base, coning_err *err)
 {
@@ -433,10 +542,31 @@ int coning_plot_write(const coning_figure *fig, coning_outdir *o,
     snprintf(name, sizeof name, "%s.%s", base, ext[k]);
     coning_outfile *f;
     if ((rc = coning_outfile_open(o, name, &f, err))) break;
-    coning_outfile_close_stream(f);
-    draw(fig, devs[k], coning_outfile_tmpname(f), bx, bx + nmax);
+    /* PLplot writes and closes a stream of its own on the temporary */
+    const int fd = dup(fileno(coning_outfile_stream(f)));
+    FILE *pf = fd >= 0 ? fdopen(fd, "wb") : NULL;
+    if (!pf) {
+      if (fd >= 0) close(fd);
+      coning_outfile_discard(f);
+      rc = coning_errf(err, CONING_EIO, "plot: %s: cannot open a stream", name);
+      break;
+    }
+    draw_args a = {fig, devs[k], pf, bx, bx + nmax};
+    if ((rc = coning_plot_guarded(draw_guarded, &a, err))) {
+      coning_outfile_discard(f);
+      break;
+    }
     rc = coning_outfile_commit(f, err);
   }
   free(bx);
   return rc;
+}
+
+const char *coning_plot_title(const char *model, const char *what,
+                              const char *deck, char *buf, size_t len)
+{
+  const char *b = deck ? strrchr(deck, '/') : NULL;
+  snprintf(buf, len, "%s: %s%s%s", model, what, deck ? ", " : "",
+           deck ? (b ? b + 1 : deck) : "");
+  return buf;
 }
