@@ -43,6 +43,9 @@ endif()
 file(GLOB_RECURSE CONING_LIB_SRC CONFIGURE_DEPENDS
      src/core/*.c src/models/*.c src/analysis/*.c src/run/*.c)
 add_library(coning ${CONING_LIB_SRC})
+# The stepper's stage and interpolation loops over the state vector: -O3
+# vectorises them (measured: see src/core/dop853.c).
+set_source_files_properties(src/core/dop853.c PROPERTIES COMPILE_OPTIONS -O3)
 # The object files, for the layering test (tests/cli/layers.sh).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/coning_objects.txt
      CONTENT "$<JOIN:$<TARGET_OBJECTS:coning>,\n>\n")
@@ -102,6 +105,10 @@ foreach(src ${CONING_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
 endforeach()
+# The allocation counter interposes malloc and pthread_mutex_lock for the
+# shared libraries: its definitions must be in the dynamic symbol table.
+set_target_properties(rhs_alloc_test PROPERTIES ENABLE_EXPORTS ON)
+target_link_libraries(rhs_alloc_test PRIVATE ${CMAKE_DL_LIBS})
 # Shell-level tests (CLI end to end): tests/cli/*.sh
 file(GLOB CONING_SH_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
 foreach(src ${CONING_SH_TESTS})

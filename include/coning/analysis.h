@@ -35,8 +35,9 @@ typedef struct {
 #define CONING_RUN_PARAMS(S, f)                                                \
   CONING_PARAM_ENUM(CONING_SEC_SETTINGS, S, f.method, "method",                \
                     CONING_INTEG_CHOICES, 0,                                   \
-                    "integration method (GSL odeiv2); bsimp, msbdf, rk*imp "   \
-                    "are implicit"),                                           \
+                    "integration method: auto (the model's choice, else "      \
+                    "dop853), dop853 (dense output), or GSL odeiv2's; bsimp, " \
+                    "msbdf, rk*imp are implicit"),                             \
       CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.rtol, "rtol", "1", 1e-10, 0, \
                         1, CONING_F_GT_MIN, "relative tolerance"),             \
       CONING_PARAM_REAL(CONING_SEC_SETTINGS, S, f.atol, "atol", "1", 1e-12, 0, \

@@ -234,6 +234,12 @@ struct coning_model {
    * get both through coning_model_outputs and coning_model_plots. */
   void (*outputs_for)(const void *p, coning_quantity *rows);
   void (*plots_for)(const void *p, int *plots, size_t n);
+
+  /* Integration method for decks that name none (method: auto), when the
+   * library default (dop853) does not suit the equations, e.g. "rk8pd"
+   * for a stiff interface whose steps are stability-limited. NULL: the
+   * default. */
+  const char *integ_method;
 };
 
 /* The state dimension of m for derived parameters p (nstate or dim(p)). */

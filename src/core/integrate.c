@@ -1,9 +1,10 @@
-/* src/core/integrate.c -- adaptive integration through GSL odeiv2 with
- * samples at a fixed interval that do not constrain the step.
+/* src/core/integrate.c -- adaptive integration (dop853, or GSL odeiv2)
+ * with samples at a fixed interval that do not constrain the step.
  *
- * The loop drives gsl_odeiv2_evolve_apply itself (the driver objects are
- * allocated through gsl_odeiv2_driver_alloc_standard_new, which also wires
- * the multistep methods to their driver). A sample time ts inside an
+ * dop853 (src/core/dop853.c) fills samples from its continuous extension.
+ * For GSL's methods the loop drives gsl_odeiv2_evolve_apply itself (the driver
+ * objects are allocated through gsl_odeiv2_driver_alloc_standard_new, which
+ * also wires the multistep methods to their driver). A sample time ts inside an
  * accepted step [t0, t1] is filled by one extra explicit step of the same
  * method from (t0, y0) with h = ts - t0 -- the method's own local accuracy,
  * since h is smaller than an accepted step. Implicit and multistep methods
@@ -11,14 +12,19 @@
  * where no cheap interpolant is accurate) step to each sample time
  * instead; cubic Hermite interpolation with f(t0), f(t1) remains as the
  * fallback for a sample inside a step. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
+#include "coning/dop853.h"
 #include "coning/integrate.h"
 #include "coning/clock.h"
+
+/* dop853's tolerances are the deck's divided by this (see _alloc) */
+#define DOP853_TOL_SCALE 16.0
 
 struct coning_integ {
   const coning_model *m;
@@ -29,6 +35,7 @@ struct coning_integ {
   gsl_odeiv2_system sys;
   gsl_odeiv2_driver *drv;
   gsl_odeiv2_step *s_out; /* explicit methods: the sample stepper */
+  coning_dop853 *dp;      /* dop853: stepper with its own dense output */
   int explicit_rk;
   unsigned long nfev, njev;
   double *y, *y0, *ys, *yerr, *f0, *f1, *fd; /* scratch, dim each */
@@ -36,12 +43,16 @@ struct coning_integ {
 
 typedef struct {
   const char *name;
-  const gsl_odeiv2_step_type *const *type;
+  const gsl_odeiv2_step_type *const *type; /* NULL: dop853 (ours) */
   int stiff, explicit_rk;
 } method;
 
+/* auto first (resolved in _alloc), dop853, then GSL's: the order of
+ * CONING_INTEG_CHOICES, whose index a deck's enum row stores */
 #define METHOD_ROW(n, stiff, rk) {#n, &gsl_odeiv2_step_##n, stiff, rk},
-static const method methods[] = {CONING_INTEG_METHODS(METHOD_ROW, METHOD_ROW)};
+static const method methods[] = {{"auto", NULL, 0, 1},
+                                 {"dop853", NULL, 0, 1},
+                                 CONING_INTEG_GSL_METHODS(METHOD_ROW)};
 #undef METHOD_ROW
 enum { NMETHODS = CONING_COUNT(methods) };
 
@@ -76,7 +87,7 @@ const char *coning_integ_method_name(int k)
 void coning_integ_opts_default(coning_integ_opts *o)
 {
   memset(o, 0, sizeof *o);
-  o->method = "rk8pd";
+  o->method = "auto";
   o->rtol = 1e-10;
   o->atol = 1e-12;
 }
@@ -128,17 +139,57 @@ void coning_integ_free(coning_integ *w)
   coning_model_ws_free(w->m, w->ws);
   if (w->drv) gsl_odeiv2_driver_free(w->drv);
   if (w->s_out) gsl_odeiv2_step_free(w->s_out);
+  coning_dop853_free(w->dp);
   free(w->y);
   free(w);
+}
+
+/* The stepper of method me for w (w->o, w->dim, w->sys set). */
+static int stepper_alloc(coning_integ *w, const method *me, double h0,
+                         coning_err *err)
+{
+  const coning_integ_opts *o = &w->o;
+  if (!me->type) {
+    coning_dop853_opts dopts;
+    coning_dop853_opts_default(&dopts);
+    /* GSL's rk8pd control holds the embedded 7th-order solution's error
+     * below rtol/atol while the 8th-order one is kept, so a deck's
+     * tolerance bought more accuracy than DOP853's estimate (that of the
+     * 8th-order step) does. DOP853 runs at the deck's tolerances /
+     * DOP853_TOL_SCALE: its final states are then at least as accurate as
+     * rk8pd's at the deck's own rtol/atol on 36 of the 38 example decks
+     * that use it (bench/accuracy.sh), and the continuous extension's
+     * interpolation error stays below the deck's tolerance but at 12 of
+     * 29 000 samples measured (bench/integ_bench --dense-check;
+     * docs/integration.md). Floored at 20 epsilon: tighter is round-off. */
+    dopts.rtol = fmax(o->rtol / DOP853_TOL_SCALE, 20 * DBL_EPSILON);
+    dopts.atol = o->atol / DOP853_TOL_SCALE;
+    dopts.hmax = o->hmax > 0 && isfinite(o->hmax) ? o->hmax : 0.0;
+    return (w->dp = coning_dop853_alloc(w->dim, &dopts, err)) ? CONING_OK
+                                                              : err->code;
+  }
+  w->drv = gsl_odeiv2_driver_alloc_standard_new(&w->sys, *me->type, h0, o->atol,
+                                                o->rtol, 1.0, 0.0);
+  if (w->drv && w->explicit_rk)
+    w->s_out = gsl_odeiv2_step_alloc(*me->type, w->dim);
+  if (!w->drv || (w->explicit_rk && !w->s_out))
+    return coning_errf(err, CONING_ENOMEM, "integration: out of memory");
+  return CONING_OK;
 }
 
 coning_integ *coning_integ_alloc(const coning_model *m, const void *p,
                                  const coning_integ_opts *o, coning_err *err)
 {
-  const method *me = method_find(o->method ? o->method : "rk8pd");
+  /* auto: the model's own choice, else dop853 (samples from its
+   * continuous extension: on the example decks with their output grids
+   * 3-4x fewer rhs evaluations than rk8pd's extra step per sample) */
+  const char *name = o->method && strcmp(o->method, "auto") ? o->method
+                     : m->integ_method                      ? m->integ_method
+                                                            : "dop853";
+  const method *me = method_find(name);
   if (!me) {
     coning_errf(err, CONING_EINPUT,
-                "unknown integration method \"%s\" (expected %s)", o->method,
+                "unknown integration method \"%s\" (expected %s)", name,
                 coning_integ_methods());
     return NULL;
   }
@@ -192,11 +243,10 @@ coning_integ *coning_integ_alloc(const coning_model *m, const void *p,
   double span = o->t_end - o->t0;
   double h0 = o->h0 > 0 ? o->h0 : fmin(1e-3, 1e-6 * span);
   if (o->hmax > 0 && h0 > o->hmax) h0 = o->hmax;
-  w->drv = gsl_odeiv2_driver_alloc_standard_new(&w->sys, *me->type, h0, o->atol,
-                                                o->rtol, 1.0, 0.0);
-  if (!w->drv) goto nomem;
-  if (w->explicit_rk && !(w->s_out = gsl_odeiv2_step_alloc(*me->type, w->dim)))
-    goto nomem;
+  if (stepper_alloc(w, me, h0, err)) {
+    coning_integ_free(w);
+    return NULL;
+  }
   return w;
 nomem:
   coning_integ_free(w);
@@ -266,6 +316,8 @@ static int sample_inside(coning_integ *w, double t0, const double *y0,
     memcpy(w->ys, y0, n * sizeof *y0);
     return GSL_SUCCESS;
   }
+  if (w->dp) /* the continuous extension of the step just taken */
+    return coning_dop853_dense(w->dp, rhs_wrap, w, ts, w->ys);
   if (w->explicit_rk) {
     memcpy(w->ys, y0, n * sizeof *y0);
     gsl_odeiv2_step_reset(w->s_out);
@@ -284,6 +336,35 @@ static int sample_inside(coning_integ *w, double t0, const double *y0,
   return GSL_SUCCESS;
 }
 
+/* Forget the stepper's history (a new run, or y changed by an event). */
+static void stepper_reset(coning_integ *w)
+{
+  if (w->dp)
+    coning_dop853_reset(w->dp);
+  else
+    gsl_odeiv2_driver_reset(w->drv);
+}
+
+/* One accepted step from (*t, y) towards target; *rejected counts the
+ * trial steps thrown away. On failure t and y are the last good step's. */
+static int step_once(coning_integ *w, double *t, double target, double *h,
+                     double *y, unsigned long *rejected)
+{
+  if (w->dp) {
+    unsigned long r0, r1;
+    coning_dop853_counts(w->dp, NULL, NULL, &r0);
+    int s = coning_dop853_apply(w->dp, rhs_wrap, w, t, target, h, y);
+    coning_dop853_counts(w->dp, NULL, NULL, &r1);
+    *rejected += r1 - r0;
+    return s;
+  }
+  gsl_odeiv2_driver *d = w->drv;
+  unsigned long fails0 = d->e->failed_steps;
+  int s = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &w->sys, t, target, h, y);
+  *rejected += d->e->failed_steps - fails0;
+  return s;
+}
+
 int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
                      void *ctx, double y_end[], coning_integ_stats *st,
                      coning_err *err)
@@ -294,16 +375,17 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
   const double wall0 = coning_clock();
   const coning_integ_opts *o = &w->o;
   const size_t n = w->dim;
-  gsl_odeiv2_driver *d = w->drv;
   double *y = w->y;
   memcpy(y, y0, n * sizeof *y);
   w->nfev = w->njev = 0;
-  gsl_odeiv2_driver_reset(d);
+  stepper_reset(w);
   /* the run-time state of the model (held controller outputs, filters)
    * starts afresh at t0 of every run */
   coning_model_ws_reset(w->m, w->p, w->ws, o->t0);
-  double t = o->t0,
-         h = o->h0 > 0 ? o->h0 : fmin(1e-3, 1e-6 * (o->t_end - o->t0));
+  /* dop853 picks its own first step (Hairer's algorithm) when h0 is 0 */
+  double t = o->t0, h = o->h0 > 0 ? o->h0
+                        : w->dp   ? 0.0
+                                  : fmin(1e-3, 1e-6 * (o->t_end - o->t0));
   if (o->hmax > 0 && h > o->hmax) h = o->hmax;
   const double hmin = o->hmin > 0 ? o->hmin : 0.0;
   int rc = CONING_OK;
@@ -333,10 +415,7 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
     const double t_prev = t;
     memcpy(w->y0, y, n * sizeof *y);
     if (o->hmax > 0 && h > o->hmax) h = o->hmax;
-    unsigned long fails0 = d->e->failed_steps;
-    int s =
-        gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &w->sys, &t, target, &h, y);
-    st->rejected += d->e->failed_steps - fails0;
+    int s = step_once(w, &t, target, &h, y, &st->rejected);
     if (s != GSL_SUCCESS) {
       /* the evolve object restores y and t on failure */
       const char *why = s == GSL_EBADFUNC  ? "the right-hand side is not finite"
@@ -382,7 +461,7 @@ int coning_integ_run(coning_integ *w, const double y0[], coning_sample_fn cb,
       if (w->m->apply_event && (rc = w->m->apply_event(w->p, w->ws, t, y, err)))
         goto done;
       st->nevents++;
-      gsl_odeiv2_driver_reset(d);
+      stepper_reset(w);
       next_ev = w->m->next_event(w->p, w->ws, t);
     }
   }
@@ -398,6 +477,7 @@ done:
   st->nfev = w->nfev;
   st->njev = w->njev;
   st->wall_s = coning_clock() - wall0;
+  st->method = o->method;
   if (y_end) memcpy(y_end, y, n * sizeof *y);
   return rc;
 }

@@ -30,7 +30,6 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_math.h>
 #include "coning/analysis.h"
-#include "coning/history.h"
 #include "coning/flex.h"
 #include "coning/plot.h"
 
@@ -214,7 +213,8 @@ typedef struct {
   double *row;
   coning_err *err;
   int failed;
-  coning_history *ph; /* for plots: t, theta1..3, gamma (arcsec) */
+  coning_plot_decim *pd; /* theta2, theta3, gamma (arcsec) for the plot */
+  size_t pn;
 } hist_ctx;
 
 static int hsample(double t, const double y[], size_t dim, void *vc)
@@ -239,10 +239,11 @@ static int hsample(double t, const double y[], size_t dim, void *vc)
   if (h->csv &&
       coning_model_csv_row(h->csv, m, m->noutputs, t, h->out, h->row, h->err))
     return h->failed = 1, -1;
-  if (h->ph) {
-    const double r[5] = {t, h->out[0] * ARCSEC, h->out[1] * ARCSEC,
-                         h->out[2] * ARCSEC, h->out[3] * ARCSEC};
-    coning_history_add(h->ph, r);
+  if (h->pd) {
+    const double pv[3] = {h->out[1] * ARCSEC, h->out[2] * ARCSEC,
+                          h->out[3] * ARCSEC};
+    coning_plot_decim_add(h->pd, t, pv);
+    h->pn++;
   }
   return 0;
 }
@@ -259,7 +260,6 @@ static int history(const coning_flex_params *p, const resp_settings *s,
   hist_ctx h;
   memset(&h, 0, sizeof h);
   h.p = p, h.err = err;
-  double *pc = NULL; /* the plot history, column by column */
   h.th2_min = INFINITY, h.th2_max = -INFINITY;
   int rc = CONING_OK;
   const size_t dim = p->nsim;
@@ -274,7 +274,8 @@ static int history(const coning_flex_params *p, const resp_settings *s,
     snprintf(fn, sizeof fn, "%s.csv", name);
     if ((rc = coning_model_csv_open(out, fn, m, m->noutputs, &h.csv, err)))
       goto done;
-    if (s->plots && !(h.ph = coning_history_alloc(5, 200000, 0))) {
+    if (s->plots && !(h.pd = coning_plot_decim_alloc(3, CONING_PLOT_DECIM_BINS,
+                                                     o.t0, o.t_end))) {
       rc = coning_errf(err, CONING_ENOMEM, "out of memory");
       goto done;
     }
@@ -291,33 +292,32 @@ static int history(const coning_flex_params *p, const resp_settings *s,
     rc = coning_csv_end(h.csv, rc, err);
     h.csv = NULL;
   }
-  const size_t pn = h.ph ? coning_history_n(h.ph) : 0;
-  pc = pn > 1 ? coning_history_columns(h.ph, NULL) : NULL;
-  if (pn > 1 && !pc && !rc)
-    rc = coning_errf(err, CONING_ENOMEM, "out of memory");
-  if (!rc && pc) {
+  if (!rc && h.pd && h.pn > 1) {
     coning_figure fig;
     memset(&fig, 0, sizeof fig);
     static const char *const tl[] = {"theta2 (coning)",
                                      "theta3 (platform pointing)",
                                      "gamma (antenna pointing)"};
-    const int which[3] = {1, 2, 3};
-    for (int i = 0; i < 3; i++) {
+    const size_t cap = coning_plot_decim_cap(h.pd);
+    double *xy = malloc(6 * cap * sizeof *xy);
+    if (!xy) rc = coning_errf(err, CONING_ENOMEM, "out of memory");
+    for (int i = 0; i < 3 && xy; i++) {
+      double *xs = xy + 2 * (size_t)i * cap, *ys = xs + cap;
+      const size_t n = coning_plot_decim_get(h.pd, (size_t)i, xs, ys);
       fig.panel[i] =
           (coning_panel){.title = tl[i], .xlabel = "t (s)", .ylabel = "arcsec"};
-      fig.panel[i].series[0] =
-          (coning_series){pc, pc + (size_t)(1 + which[i]) * pn, pn, NULL, 0};
+      fig.panel[i].series[0] = (coning_series){xs, ys, n, NULL, 0};
       fig.panel[i].nseries = 1;
     }
     fig.npanels = 3;
-    rc = coning_plot_write(&fig, out, name, err);
+    if (xy) rc = coning_plot_write(&fig, out, name, err);
+    free(xy);
   }
   memcpy(peak, h.peak, sizeof h.peak);
 done:
   coning_csv_discard(h.csv);
   coning_integ_free(w);
-  free(pc);
-  coning_history_free(h.ph);
+  coning_plot_decim_free(h.pd);
   free(buf);
   return rc;
 }
