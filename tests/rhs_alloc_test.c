@@ -152,6 +152,8 @@ static const struct {
     {"pam_slag", "examples/coning/pam_fig4.yaml", NULL},
     {"projectile_linear", "examples/projectile/m107_muzzle.yaml", NULL},
     {"projectile_6dof", "examples/projectile/m107_charge8.yaml", NULL},
+    /* the benchmark deck: a damper on each body (bench/spinner_bench.c) */
+    {"spinner", "examples/spinner/dual_spin_dampers.yaml", NULL},
     /* no example deck: the one of docs/dev/adding-a-model.md, damper on */
     {"symmetric_top", NULL, NULL},
 };
