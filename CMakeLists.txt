@@ -44,6 +44,9 @@ endif()
 file(GLOB_RECURSE CONING_LIB_SRC CONFIGURE_DEPENDS
      src/core/*.c src/models/*.c src/analysis/*.c src/run/*.c)
 add_library(coning ${CONING_LIB_SRC})
+# The stepper's stage and interpolation loops over the state vector: -O3
+# vectorises them (measured: see src/core/dop853.c).
+set_source_files_properties(src/core/dop853.c PROPERTIES COMPILE_OPTIONS -O3)
 # The object files, for the layering test (tests/cli/layers.sh).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/coning_objects.txt
      CONTENT "$<JOIN:$<TARGET_OBJECTS:coning>,\n>\n")
@@ -104,6 +107,10 @@ foreach(src ${CONING_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
 endforeach()
+# The allocation counter interposes malloc and pthread_mutex_lock for the
+# shared libraries: its definitions must be in the dynamic symbol table.
+set_target_properties(rhs_alloc_test PROPERTIES ENABLE_EXPORTS ON)
+target_link_libraries(rhs_alloc_test PRIVATE ${CMAKE_DL_LIBS})
 # tests/tools: helpers the shell tests call (nc_csv reads netCDF back
 # through the C API)
 add_executable(nc_csv tests/tools/nc_csv.c)
@@ -116,6 +123,9 @@ foreach(src ${CONING_SH_TESTS})
            ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 300)
 endforeach()
+# the golden record runs every example deck (84 with the spinner's): ~2 min
+# on an idle 2-core machine, over 300 s when it shares a loaded one
+set_tests_properties(cli_golden_summaries PROPERTIES TIMEOUT 900)
 
 if(CONING_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -13,7 +13,6 @@
 #include <string.h>
 #include <cjson/cJSON.h>
 #include "coning/analysis.h"
-#include "coning/history.h"
 #include "coning/plot.h"
 #include "coning/rate.h"
 
@@ -42,8 +41,6 @@ static const coning_param settings[] = {
         "limit, e.g. 30 deg for small-angle equations; 0: never)"),
 };
 
-enum { PLOT_CAP = 1 << 18 }; /* samples kept for plots before thinning */
-
 typedef struct {
   const coning_case *c;
   const sim_settings *s;
@@ -53,17 +50,19 @@ typedef struct {
   double *row; /* t + outputs, display units */
   double *out; /* outputs, SI */
   size_t nout;
-  /* plot history: t + plotted outputs */
-  coning_history *ph;
-  double prow[8];
+  /* plotted outputs, decimated as they stream (memory independent of the
+   * run's length; peaks kept) */
+  coning_plot_decim *pd;
   size_t npl;
   int pl[8];
+  double prow[8];
   coning_rate *rate;
   double *first, *last, *mx, *mn;
   size_t nsamp;
   int wrote_error;
-  double cone_limit; /* rad, 0: none */
-  void *ws;          /* the integrator's model workspace */
+  double cone_limit;           /* rad, 0: none */
+  void *ws;                    /* the integrator's model workspace */
+  const coning_quantity *outs; /* the output rows for this case */
 } sim_ctx;
 
 static int sample(double t, const double y[], size_t dim, void *vc)
@@ -75,7 +74,7 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   x->row[0] = t;
   for (size_t i = 0; i < x->nout; i++) {
     double v = x->out[i];
-    x->row[1 + i] = v * m->outputs[i].scale;
+    x->row[1 + i] = v * x->outs[i].scale;
     if (x->nsamp == 0) x->first[i] = v, x->mx[i] = v, x->mn[i] = v;
     if (v > x->mx[i]) x->mx[i] = v;
     if (v < x->mn[i]) x->mn[i] = v;
@@ -102,11 +101,10 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   if (x->rate)
     coning_rate_add(x->rate, t, x->out[m->cone_output],
                     x->out[m->phase_output]);
-  if (x->ph) {
-    x->prow[0] = t;
+  if (x->pd) {
     for (size_t j = 0; j < x->npl; j++)
-      x->prow[1 + j] = x->row[1 + x->pl[j]];
-    coning_history_add(x->ph, x->prow);
+      x->prow[j] = x->row[1 + x->pl[j]];
+    coning_plot_decim_add(x->pd, t, x->prow);
   }
   if (x->job->progress && x->nsamp % (size_t)x->s->progress_every == 0)
     x->job->progress(x->job->progress_ctx, t / x->s->run.t_end, "simulate");
@@ -136,17 +134,19 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   char ttl[200];
   fig.title =
       coning_plot_title(m->name, "histories", deck_file(x->c), ttl, sizeof ttl);
-  const size_t pn = coning_history_n(x->ph);
-  double *cols = coning_history_columns(x->ph, NULL);
+  const size_t cap = coning_plot_decim_cap(x->pd);
+  double *cols = malloc(2 * cap * x->npl * sizeof *cols);
   if (!cols) return coning_errf(err, CONING_ENOMEM, "plot: out of memory");
   char labels[8][96];
   for (size_t j = 0; j < x->npl && j < CONING_PLOT_MAX_PANELS; j++) {
     coning_panel *p = &fig.panel[fig.npanels++];
-    label_of(&m->outputs[x->pl[j]], labels[j], sizeof labels[j]);
+    label_of(&x->outs[x->pl[j]], labels[j], sizeof labels[j]);
     p->xlabel = "t (s)";
     p->ylabel = labels[j];
-    p->title = m->outputs[x->pl[j]].doc;
-    p->series[0] = (coning_series){cols, cols + (1 + j) * pn, pn, NULL, 0};
+    p->title = x->outs[x->pl[j]].doc;
+    double *xs = cols + 2 * j * cap, *ys = xs + cap;
+    const size_t n = coning_plot_decim_get(x->pd, j, xs, ys);
+    p->series[0] = (coning_series){xs, ys, n, NULL, 0};
     p->nseries = 1;
   }
   int rc = coning_plot_write(&fig, o, "histories", err);
@@ -154,11 +154,34 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   return rc;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The time-constant panel's y range: the central 80 % of the windows with a
+ * margin of half their spread, at least 2 % of the median. A cone that
+ * saturates (a flip ending at 90 deg) sends the last windows' time
+ * constants to infinity, which would flatten the rest to a line at zero,
+ * and a steady rate spans a few 1e-3 of its value, which PLplot labels
+ * with repeated numbers; windows outside the range are clipped. tc is
+ * sorted in place (a copy). */
+static void tc_range(double *tc, size_t n, double *lo, double *hi)
+{
+  qsort(tc, n, sizeof *tc, cmp_double);
+  const double a = tc[n / 10], b = tc[n - 1 - n / 10], med = tc[n / 2];
+  const double pad = fmax(0.5 * (b - a), 0.02 * fabs(med));
+  *lo = fmax(tc[0], a - pad) - 0.02 * fabs(med);
+  *hi = fmin(tc[n - 1], b + pad) + 0.02 * fabs(med);
+  if (!(*hi > *lo)) *lo = med - 1, *hi = med + 1;
+}
+
 static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
 {
   const coning_model *m = x->c->model;
   size_t nc = coning_rate_ncycles(x->rate), win = (size_t)x->s->rate_window;
-  const double scale = m->outputs[m->cone_output].scale;
+  const double scale = x->outs[m->cone_output].scale;
   double period = coning_rate_period(x->rate);
   coning_summary_result(job->summary, "nutation_period", period, "s",
                         "mean period of the nutation phase signal");
@@ -181,21 +204,21 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
   coning_summary_result(job->summary, "time_constant_end", 1.0 / fabs(r1), "s",
                         "1/|rate| at the end");
   coning_summary_result(job->summary, "cone_cycle_mean_start", c0 * scale,
-                        m->outputs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp, NULL);
   coning_summary_result(job->summary, "cone_cycle_mean_end", c1 * scale,
-                        m->outputs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp, NULL);
   if (!job->out) return CONING_OK;
 
   /* the local rate history: centred windows */
   size_t nr = nc - win + 1;
-  double *tt = malloc(4 * nr * sizeof *tt);
+  double *tt = malloc(5 * nr * sizeof *tt);
   if (!tt) return coning_errf(err, CONING_ENOMEM, "out of memory");
-  double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr;
+  double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr, *ts = tc + nr;
   static const char *const names[] = {"t", "cone", "rate", "time_constant"};
   /* time constant in s, the unit of summary.json's time_constant_* (it was
    * min here: one unit per quantity across a run's files, issue 14); the
    * plot keeps minutes, the paper's */
-  const char *units[] = {"s", m->outputs[m->cone_output].disp, "1/s", "s"};
+  const char *units[] = {"s", x->outs[m->cone_output].disp, "1/s", "s"};
   static const char *const docs[] = {
       "middle of the fitting window (fit_cycles whole nutation cycles)",
       "cycle-mean cone angle over the window",
@@ -237,6 +260,8 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
                        .xlabel = "cone (deg)",
                        .ylabel = "time constant (min)",
                        .logx = 1};
+    memcpy(ts, tc, nr * sizeof *ts);
+    tc_range(ts, nr, &fig.panel[1].ymin, &fig.panel[1].ymax);
     fig.panel[1].series[0] = (coning_series){cc, tc, nr, NULL, 1};
     fig.panel[1].nseries = 1;
     rc = coning_plot_write(&fig, job->out, "coning_rate", err);
@@ -265,6 +290,13 @@ static int sim_run(coning_job *job, coning_err *err)
   x.last = x.first + m->noutputs + 1, x.mx = x.last + m->noutputs + 1;
   x.mn = x.mx + m->noutputs + 1;
   double *y0 = x.mn + m->noutputs + 1, *y1 = y0 + dim;
+  coning_quantity *rows =
+      m->outputs_for ? calloc(m->noutputs, sizeof *rows) : NULL;
+  if (m->outputs_for && !rows) {
+    rc = coning_errf(err, CONING_ENOMEM, "out of memory");
+    goto out;
+  }
+  x.outs = coning_model_outputs(m, c->p, rows);
   if ((rc = m->init(c->p, y0, err))) goto out;
   if (!(w = coning_integ_alloc(m, c->p, &o, err))) {
     rc = err->code;
@@ -282,22 +314,21 @@ static int sim_run(coning_job *job, coning_err *err)
     if (nc > 128) nc = 128;
     names[0] = "t", units[0] = "s";
     for (size_t i = 0; i + 1 < nc; i++) {
-      names[1 + i] = m->outputs[i].name;
-      units[1 + i] = m->outputs[i].disp && *m->outputs[i].disp
-                         ? m->outputs[i].disp
-                         : m->outputs[i].unit;
+      names[1 + i] = x.outs[i].name;
+      units[1 + i] =
+          x.outs[i].disp && *x.outs[i].disp ? x.outs[i].disp : x.outs[i].unit;
     }
     if ((rc = coning_csv_open(job->out, "timeseries.csv", nc, names, units,
                               &x.csv, err)) ||
-        (rc = coning_model_csv_describe(x.csv, m, nc - 1, err)))
+        (rc = coning_model_csv_describe(x.csv, x.outs, nc - 1, err)))
       goto out;
     if (s->plots) {
-      const int *pl = m->plot_outputs;
-      static const int first4[] = {0, 1, 2, 3, -1};
-      if (!pl) pl = first4;
+      int pl[7];
+      coning_model_plots(m, c->p, pl, 7);
       for (size_t j = 0; pl[j] >= 0 && j < 6; j++)
         if ((size_t)pl[j] < m->noutputs) x.pl[x.npl++] = pl[j];
-      if (!(x.ph = coning_history_alloc(1 + x.npl, PLOT_CAP, 0))) {
+      if (x.npl && !(x.pd = coning_plot_decim_alloc(
+                         x.npl, CONING_PLOT_DECIM_BINS, o.t0, o.t_end))) {
         rc = coning_errf(err, CONING_ENOMEM, "out of memory");
         goto out;
       }
@@ -312,7 +343,7 @@ static int sim_run(coning_job *job, coning_err *err)
   /* whatever happened, keep what was computed */
   cJSON *js =
       cJSON_AddObjectToObject(coning_summary_json(job->summary), "integrator");
-  cJSON_AddStringToObject(js, "method", o.method);
+  cJSON_AddStringToObject(js, "method", st.method ? st.method : o.method);
   cJSON_AddNumberToObject(js, "rtol", o.rtol);
   cJSON_AddNumberToObject(js, "atol", o.atol);
   cJSON_AddNumberToObject(js, "steps", (double)st.steps);
@@ -324,7 +355,7 @@ static int sim_run(coning_job *job, coning_err *err)
   cJSON_AddNumberToObject(js, "t_reached_s", st.t);
   cJSON_AddNumberToObject(js, "wall_s", st.wall_s);
   for (size_t i = 0; i < m->noutputs && x.nsamp; i++) {
-    const coning_quantity *q = &m->outputs[i];
+    const coning_quantity *q = &x.outs[i];
     const char *u = coning_quantity_unit(q);
     char nm[128];
     snprintf(nm, sizeof nm, "%s_final", q->name);
@@ -339,8 +370,7 @@ static int sim_run(coning_job *job, coning_err *err)
     x.csv = NULL;
   }
   if (!rc && x.rate) rc = rate_outputs(&x, job, err);
-  if (!rc && x.ph && coning_history_n(x.ph) > 1)
-    rc = write_plots(&x, job->out, err);
+  if (!rc && x.pd && x.nsamp > 1) rc = write_plots(&x, job->out, err);
   if (irc) {
     *err = ierr;
     rc = irc;
@@ -349,7 +379,8 @@ out:
   coning_csv_discard(x.csv);
   coning_integ_free(w);
   coning_rate_free(x.rate);
-  coning_history_free(x.ph);
+  coning_plot_decim_free(x.pd);
+  free(rows);
   free(buf);
   return rc;
 }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <cjson/cJSON.h>
 #include "coning/output.h"
+#include "core/numfmt.h"
 #include "output_impl.h"
 
 /* A name in DIR: no path separators, no hidden files (the lock, the stage
@@ -186,6 +187,7 @@ struct coning_csv {
   char **label, **cname, **unit, **doc; /* ncols + ntext each */
   unsigned long long nrows;
   coning__nc *nc;
+  char line[];                /* one row: ncols numbers, commas, newline */
 };
 
 /* columns.c: DIR/name.columns.json for these columns */
@@ -343,7 +345,7 @@ int coning_csv_open_texts(coning_outdir *o, const char *name, size_t ncols,
                           coning_csv **out, coning_err *err)
 {
   *out = NULL;
-  coning_csv *c = calloc(1, sizeof *c);
+  coning_csv *c = calloc(1, sizeof *c + ncols * (CONING_FMT_G_MAX + 1) + 2);
   if (!c) return coning_errf(err, CONING_ENOMEM, "out of memory");
   c->o = o;
   c->ncols = ncols;
@@ -357,6 +359,9 @@ int coning_csv_open_texts(coning_outdir *o, const char *name, size_t ncols,
     return err->code;
   }
   c->f = coning_outfile_stream(c->file);
+  /* rows of ~100-300 bytes: a 64 KiB buffer writes in fewer system calls
+   * than stdio's default (measured: see bench/run_speed.sh) */
+  setvbuf(c->f, NULL, _IOFBF, (size_t)1 << 16);
   for (size_t i = 0; i < ncols; i++) {
     char lab[160];
     fprintf(
@@ -383,11 +388,22 @@ const char *coning_format_exact(double v, char *buf, size_t len)
   return buf;
 }
 
-static int put_value(FILE *f, double v)
+/* The row formatted into c->line ("%.10g" by coning_fmt_g, printf's own
+ * characters at a seventh of the cost); its length. */
+static size_t format_row(coning_csv *c, const double v[])
 {
-  if (isfinite(v)) return fprintf(f, "%.10g", v);
-  fputs(isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"), f);
-  return 4;
+  char *p = c->line;
+  for (size_t i = 0; i < c->ncols; i++) {
+    if (i) *p++ = ',';
+    if (isfinite(v[i])) {
+      p += coning_fmt_g(p, v[i], 10);
+    } else {
+      const char *s = isnan(v[i]) ? "nan" : (v[i] > 0 ? "inf" : "-inf");
+      const size_t n = strlen(s);
+      memcpy(p, s, n), p += n;
+    }
+  }
+  return (size_t)(p - c->line);
 }
 
 int coning_csv_row(coning_csv *c, const double v[], coning_err *err)
@@ -397,15 +413,12 @@ int coning_csv_row(coning_csv *c, const double v[], coning_err *err)
       (csv_nc(c, err) || (c->nc && coning__nc_row(c->nc, v, NULL, err))))
     return err->code;
   c->nrows++;
-  int n = 1;
-  for (size_t i = 0; i < c->ncols; i++) {
-    if (i) fputc(',', c->f), n++;
-    n += put_value(c->f, v[i]);
-  }
-  if (fputc('\n', c->f) == EOF)
+  size_t n = format_row(c, v);
+  c->line[n++] = '\n';
+  if (fwrite(c->line, 1, n, c->f) != n)
     return coning_errf(err, CONING_EIO, "CSV write failed: %s",
                        strerror(errno));
-  return csv_count(c, n, err);
+  return csv_count(c, (int)n, err);
 }
 
 int coning_csv_row_text(coning_csv *c, const double v[], const char *text,
@@ -422,10 +435,9 @@ int coning_csv_row_texts(coning_csv *c, const double v[],
       (csv_nc(c, err) || (c->nc && coning__nc_row(c->nc, v, text, err))))
     return err->code;
   c->nrows++;
-  for (size_t i = 0; i < c->ncols; i++) {
-    if (i) fputc(',', c->f);
-    csv_count(c, put_value(c->f, v[i]) + 1, NULL);
-  }
+  const size_t n = format_row(c, v);
+  fwrite(c->line, 1, n, c->f);
+  csv_count(c, (int)n + 1, NULL);
   for (size_t j = 0; j < c->ntext; j++) {
     if (c->ncols || j) fputc(',', c->f);
     fputc('"', c->f);
