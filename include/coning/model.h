@@ -258,10 +258,11 @@ const char *coning_quantity_unit(const coning_quantity *q);
 int coning_model_csv_open(coning_outdir *o, const char *name,
                           const coning_model *m, size_t n, coning_csv **csv,
                           coning_err *err);
-/* The meanings of such a CSV's columns (t, then outputs 0..n-1) from the
- * model's output table, for name.columns.json. */
-int coning_model_csv_describe(coning_csv *csv, const coning_model *m, size_t n,
-                              coning_err *err);
+/* The meanings of such a CSV's columns (t, then outputs 0..n-1) from an
+ * output table (m->outputs, or the rows of coning_model_outputs), for
+ * name.columns.json. */
+int coning_model_csv_describe(coning_csv *csv, const coning_quantity *outs,
+                              size_t n, coning_err *err);
 /* One row: t and out[0..n-1] (SI) scaled to the display units; row is the
  * caller's scratch of n + 1 values. */
 int coning_model_csv_row(coning_csv *csv, const coning_model *m, size_t n,

@@ -616,8 +616,8 @@ static int set_index(const char *path, coning_node *seq, const char *br,
  * *why set. */
 enum { SET_MAXPARTS = 64 };
 
-static int split_path(const char *path, char *buf, char *part[],
-                      int quoted[], const char **why)
+static int split_path(const char *path, char *buf, char *part[], int quoted[],
+                      const char **why)
 {
   int np = 0;
   const char *p = path;

@@ -209,20 +209,20 @@ int coning_model_csv_open(coning_outdir *o, const char *name,
     }
     rc = coning_csv_open(o, name, n + 1, names, units, csv, err);
   }
-  if (!rc) rc = coning_model_csv_describe(*csv, m, n, err);
+  if (!rc) rc = coning_model_csv_describe(*csv, m->outputs, n, err);
   free(names);
   free(units);
   return rc;
 }
 
-int coning_model_csv_describe(coning_csv *csv, const coning_model *m, size_t n,
-                              coning_err *err)
+int coning_model_csv_describe(coning_csv *csv, const coning_quantity *outs,
+                              size_t n, coning_err *err)
 {
   const char **docs = malloc((n + 1) * sizeof *docs);
   if (!docs) return coning_errf(err, CONING_ENOMEM, "out of memory");
   docs[0] = "time since the start of the run";
   for (size_t i = 0; i < n; i++)
-    docs[1 + i] = m->outputs[i].doc;
+    docs[1 + i] = outs[i].doc;
   int rc = coning_csv_describe(csv, docs, err);
   free(docs);
   return rc;

@@ -187,7 +187,7 @@ struct coning_csv {
   char **label, **cname, **unit, **doc; /* ncols + ntext each */
   unsigned long long nrows;
   coning__nc *nc;
-  char line[];                /* one row: ncols numbers, commas, newline */
+  char line[]; /* one row: ncols numbers, commas, newline */
 };
 
 /* columns.c: DIR/name.columns.json for these columns */

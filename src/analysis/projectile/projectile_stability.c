@@ -187,7 +187,7 @@ static int simulate(coning_job *job, const pstab_settings *s, coning_err *err)
     }
     if ((rc = coning_csv_open(job->out, "timeseries.csv", 1 + m->noutputs,
                               names, units, &x.csv, err)) ||
-        (rc = coning_model_csv_describe(x.csv, m, m->noutputs, err)))
+        (rc = coning_model_csv_describe(x.csv, m->outputs, m->noutputs, err)))
       goto out;
     if (s->plots) {
       const double ns = o.dt_out > 0 ? o.t_end / o.dt_out + 2 : 1e6;

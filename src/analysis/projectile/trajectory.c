@@ -613,7 +613,7 @@ static int traj_run(coning_job *job, coning_err *err)
     }
     if ((rc = coning_csv_open(job->out, "trajectory.csv", 1 + m->noutputs,
                               names, units, &x.csv, err)) ||
-        (rc = coning_model_csv_describe(x.csv, m, m->noutputs, err)))
+        (rc = coning_model_csv_describe(x.csv, m->outputs, m->noutputs, err)))
       goto out;
     if (s->plots && !(x.pb = malloc(NB * PLOT_CAP * sizeof *x.pb))) {
       rc = coning_errf(err, CONING_ENOMEM, "out of memory");
