@@ -238,10 +238,18 @@ static int write_modes(cr_run *rs, coning_err *err)
   static const char *const names[] = {"t", "theta_fast", "theta_slow",
                                       "theta_fast_eq20", "theta_slow_eq20"};
   static const char *const units[] = {"s", "deg", "deg", "deg", "deg"};
+  static const char *const docs[] = {
+      "time since the start of the runs",
+      "cone angle of the run started on the fast mode (1)",
+      "cone angle of the run started on the slow mode (2)",
+      "Eq. (20) for the fast mode: theta0 exp(lambda1 t)",
+      "Eq. (20) for the slow mode: theta0 exp(lambda2 t)"};
   coning_csv *csv;
   if ((rc = coning_csv_open(rs->job->out, "modes.csv", 5, names, units, &csv,
                             err)))
     return rc;
+  if ((rc = coning_csv_describe(csv, docs, err)))
+    return coning_csv_end(csv, rc, err);
   const size_t n = rs->h[0].n < rs->h[1].n ? rs->h[0].n : rs->h[1].n;
   for (size_t i = 0; i < n && !rc; i++) {
     const double t = rs->h[0].t[i], d = 180.0 / M_PI;
@@ -264,10 +272,22 @@ static int write_exponents(cr_run *rs, coning_err *err)
       "psidot2_eq17",  "psidot1_exact", "psidot2_exact"};
   static const char *const units[] = {"1",     "1/s",   "1/s",   "1/s",  "1/s",
                                       "rad/s", "rad/s", "rad/s", "rad/s"};
+  static const char *const docs[] = {
+      "moment ratio sigma (M_eta/I = sigma kappa sin theta; < 0 restoring)",
+      "exponent lambda1 of the fast mode, Eq. (19)",
+      "exponent lambda2 of the slow mode, Eq. (19)",
+      "exponent of the fast mode from the exact characteristic roots",
+      "exponent of the slow mode from the exact characteristic roots",
+      "coning rate psidot1 of the fast mode, Eq. (17)",
+      "coning rate psidot2 of the slow mode, Eq. (17)",
+      "coning rate of the fast mode from the exact roots",
+      "coning rate of the slow mode from the exact roots"};
   coning_csv *csv;
   if ((rc = coning_csv_open(rs->job->out, "exponents.csv", 9, names, units,
                             &csv, err)))
     return rc;
+  if ((rc = coning_csv_describe(csv, docs, err)))
+    return coning_csv_end(csv, rc, err);
   for (size_t i = 0; i < rs->ns && !rc; i++) {
     double row[9] = {rs->sg[i],  rs->pl1[i], rs->pl2[i], rs->xl1[i], rs->xl2[i],
                      rs->pp1[i], rs->pp2[i], rs->xp1[i], rs->xp2[i]};
@@ -284,10 +304,18 @@ static int write_exponents_sim(cr_run *rs, coning_err *err)
   static const char *const names[] = {"sigma", "lambda1_sim", "lambda2_sim",
                                       "psidot1_sim", "psidot2_sim"};
   static const char *const units[] = {"1", "1/s", "1/s", "rad/s", "rad/s"};
+  static const char *const docs[] = {
+      "moment ratio sigma of the simulated point",
+      "fast mode: least-squares slope of ln theta over the run",
+      "slow mode: least-squares slope of ln theta over the run",
+      "fast mode: least-squares slope of psi over the run",
+      "slow mode: least-squares slope of psi over the run"};
   coning_csv *csv;
   if ((rc = coning_csv_open(rs->job->out, "exponents_sim.csv", 5, names, units,
                             &csv, err)))
     return rc;
+  if ((rc = coning_csv_describe(csv, docs, err)))
+    return coning_csv_end(csv, rc, err);
   for (size_t i = 0; i < rs->nmk && !rc; i++) {
     double row[5] = {rs->ms[i], rs->ml1[i], rs->ml2[i], rs->mp1[i], rs->mp2[i]};
     rc = coning_csv_row(csv, row, err);
