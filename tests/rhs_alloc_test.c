@@ -15,7 +15,7 @@
  * and no sample callback is counted whole (the integrator's loop must not
  * allocate either).
  *
- * KNOWN lists the models whose rhs is known to fail, with the reason; the
+ * `known` lists the models whose rhs is known to fail, with the reason; the
  * test fails if one of them passes (remove it then), or if any other
  * model allocates or locks. */
 #define _GNU_SOURCE /* RTLD_NEXT */
@@ -162,19 +162,19 @@ static const char symmetric_top_deck[] =
     "initial: {cone: \"2 deg\"}\n"
     "analysis: simulate\n";
 
-/* Known to fail, and why (the fix, a solve without BLAS for the small
- * fixed size as despin_exact's, is assigned after the model-contract
- * refactor). */
+/* Known to fail, and why (none at present: despin_exact's 3x3 and
+ * despin_body's 4x4 solves, which went through GSL's Cholesky and so
+ * OpenBLAS's dtrsv with its buffer lock, are written out for their fixed
+ * sizes). A NULL model ends the list. */
 static const struct {
   const char *model, *why;
 } known[] = {
-    {"despin_body", "4x4 mass-matrix solve through GSL's Cholesky, whose "
-                    "dtrsv (OpenBLAS) takes a buffer and a lock per call"},
+    {NULL, NULL},
 };
 
 static const char *known_why(const char *name)
 {
-  for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
+  for (size_t i = 0; known[i].model; i++)
     if (!strcmp(known[i].model, name)) return known[i].why;
   return NULL;
 }
@@ -323,7 +323,7 @@ int main(void)
       /* (under ASan the libraries' locks bypass the interposer -- measured:
        * a known locker shows none there -- so the plain build checks this) */
       CHECK(na + nl > 0,
-            "%s: now allocation- and lock-free: remove it from KNOWN", m->name);
+            "%s: now allocation- and lock-free: remove it from known", m->name);
 #endif
     }
   }

@@ -19,19 +19,56 @@
  *   b.omega' + B1 Omega' = T_alpha - P omega1 (c(alpha) omega2
  *                          + s(alpha) omega3).
  * The 4x4 mass matrix [I b; b^T B1] is the kinetic-energy matrix (Eq. 5),
- * symmetric positive definite; it is solved by GSL Cholesky on the stack.
+ * symmetric positive definite; it is solved by a Cholesky factorisation
+ * written out for the fixed size 4 (solve4_spd: GSL's goes through BLAS
+ * dtrsv, whose OpenBLAS buffer and lock per call took half the right-hand
+ * side's time; issue 15).
  * Attitude: R (inertial -> rotor) obeys R' = -[omega x] R. */
 #include <math.h>
 #include <stddef.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_matrix.h>
 #include "coning/despin.h"
 #include "despin_impl.h"
 
 enum { W1 = CONING_DESPIN_B_W1, OM = CONING_DESPIN_B_OMEGA };
 enum { AL = CONING_DESPIN_B_ALPHA, R0 = CONING_DESPIN_B_R };
+
+/* x = a^-1 b for a symmetric positive definite 4x4 a (row-major; only
+ * its lower triangle is read): a = L L^T, then L z = b, L^T x = z. The
+ * loops have constant bounds, so the compiler unrolls them; nothing is
+ * allocated. GSL_EDOM if a is not positive definite (a pivot <= 0 or not
+ * finite). */
+static int solve4_spd(const double a[16], const double b[4], double x[4])
+{
+  double l[4][4] = {{0}}, z[4];
+  for (int j = 0; j < 4; j++) {
+    double d = a[4 * j + j];
+    for (int k = 0; k < j; k++)
+      d -= l[j][k] * l[j][k];
+    if (!(d > 0) || !isfinite(d)) return GSL_EDOM;
+    l[j][j] = sqrt(d);
+    for (int i = j + 1; i < 4; i++) {
+      double v = a[4 * i + j];
+      for (int k = 0; k < j; k++)
+        v -= l[i][k] * l[j][k];
+      l[i][j] = v / l[j][j];
+    }
+  }
+  for (int i = 0; i < 4; i++) {
+    double v = b[i];
+    for (int k = 0; k < i; k++)
+      v -= l[i][k] * z[k];
+    z[i] = v / l[i][i];
+  }
+  for (int i = 3; i >= 0; i--) {
+    double v = z[i];
+    for (int k = i + 1; k < 4; k++)
+      v -= l[k][i] * x[k];
+    x[i] = v / l[i][i];
+  }
+  return GSL_SUCCESS;
+}
 
 /* H = I omega + b Omega and P_alpha = b.omega + B1 Omega (Eqs. 2, 6). */
 static void momenta(const coning_despin_params *p, const double yb[],
@@ -141,13 +178,7 @@ static int rhs(double t, const double yb[], double dydt[], const void *vp,
   f[2] = -Om * di2 - (w1 * h[1] - w2 * h[0]);
   f[3] = coning_despin_torque(p, ws, t) - P * w1 * (c * w2 + s * w3);
   double x[4];
-  gsl_matrix_view M = gsl_matrix_view_array(m, 4, 4);
-  gsl_vector_view F = gsl_vector_view_array(f, 4);
-  gsl_vector_view X = gsl_vector_view_array(x, 4);
-  int st = gsl_linalg_cholesky_decomp1(&M.matrix);
-  if (st == GSL_SUCCESS)
-    st = gsl_linalg_cholesky_solve(&M.matrix, &F.vector, &X.vector);
-  if (st != GSL_SUCCESS) return GSL_EBADFUNC;
+  if (solve4_spd(m, f, x) != GSL_SUCCESS) return GSL_EBADFUNC;
   dydt[W1] = x[0];
   dydt[W1 + 1] = x[1];
   dydt[W1 + 2] = x[2];
