@@ -140,8 +140,13 @@ typedef struct {
   double *S;                    /* nsim x nsim: simulation system matrix */
   double *Slin;                 /* nlin x nlin: continuous linear system */
   double *aff;                  /* nsim: constant affine term (theta_c) */
-  double *L;                    /* nq scratch: generalised forces (rhs) */
-  double *acc;                  /* nq scratch: accelerations (output) */
+  /* S by rows without its zeros (CSR: row i is S_val[S_row[i] ..
+   * S_row[i+1]) at columns S_col[..]), for the right-hand side: S is
+   * mostly zeros (the example decks: 68 of 400 entries) */
+  size_t *S_row, *S_col;
+  double *S_val;
+  double *L;   /* nq scratch: generalised forces (rhs) */
+  double *acc; /* nq scratch: accelerations (output) */
 } coning_flex_sys;
 
 extern const coning_model coning_model_flexible_dualspin;

@@ -27,7 +27,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_math.h>
@@ -678,7 +677,30 @@ void coning_flex_sys_free(coning_flex_sys *s)
   free(s->A), free(s->Ainv), free(s->D), free(s->G), free(s->K);
   free(s->C), free(s->P), free(s->S), free(s->Slin), free(s->aff);
   free(s->L), free(s->acc);
+  free(s->S_row), free(s->S_col), free(s->S_val);
   free(s);
+}
+
+/* S without its zeros, by rows (the right-hand side's product). */
+static int csr_S(coning_flex_sys *sy)
+{
+  const size_t n = sy->nsim;
+  size_t nnz = 0;
+  for (size_t k = 0; k < n * n; k++)
+    nnz += sy->S[k] != 0.0;
+  sy->S_row = malloc((n + 1) * sizeof *sy->S_row);
+  sy->S_col = malloc((nnz ? nnz : 1) * sizeof *sy->S_col);
+  sy->S_val = malloc((nnz ? nnz : 1) * sizeof *sy->S_val);
+  if (!sy->S_row || !sy->S_col || !sy->S_val) return CONING_ENOMEM;
+  size_t e = 0;
+  for (size_t i = 0; i < n; i++) {
+    sy->S_row[i] = e;
+    for (size_t j = 0; j < n; j++)
+      if (sy->S[i * n + j] != 0.0)
+        sy->S_col[e] = j, sy->S_val[e] = sy->S[i * n + j], e++;
+  }
+  sy->S_row[n] = e;
+  return CONING_OK;
 }
 
 coning_flex_sys *coning_flex_sys_alloc(const coning_flex_params *p,
@@ -743,6 +765,11 @@ coning_flex_sys *coning_flex_sys_alloc(const coning_flex_params *p,
   passive_S(p, sy, p->nlin, sy->Slin, sy->S, p->nsim);
   control_S(p, sy, p->sampled, p->nsim, sy->S, sy->aff);
   control_S(p, sy, 0, p->nlin, sy->Slin, NULL);
+  if (csr_S(sy)) {
+    coning_flex_sys_free(sy);
+    coning_errf(err, CONING_ENOMEM, "flexible_dualspin: out of memory");
+    return NULL;
+  }
   return sy;
 }
 
@@ -942,22 +969,38 @@ static int init(const void *vp, double y0[], coning_err *err)
   return CONING_OK;
 }
 
+/* x' = S x + aff + B L(t, x) with B = [0; Ainv] (the forcing enters the
+ * acceleration rows). Plain loops over the non-zero entries, not BLAS
+ * dgemv (issue 15): S is mostly zeros (the velocity rows are an identity,
+ * the acceleration rows couple few coordinates; 68 of 400 entries on the
+ * unbalance deck), and L is sparse too (the theta rows; xi and the etas
+ * only under a force), so only Ainv's rows for its non-zero entries are
+ * read (Ainv is symmetric: gsl_linalg_cholesky_invert fills both
+ * triangles). Measured on the unbalance deck simulated 60 s: OpenBLAS's
+ * two dgemv calls were 70 % of the rhs's instructions. */
 static int rhs(double t, const double y[], double dydt[], const void *vp,
                void *ws)
 {
   const P_t *p = vp;
   coning_flex_sys *sy = ws;
   const size_t n = p->nsim, nq = p->nq;
-  gsl_matrix_const_view S = gsl_matrix_const_view_array(sy->S, n, n);
-  gsl_vector_const_view yv = gsl_vector_const_view_array(y, n);
-  gsl_vector_view dv = gsl_vector_view_array(dydt, n);
-  memcpy(dydt, sy->aff, n * sizeof *dydt);
-  gsl_blas_dgemv(CblasNoTrans, 1.0, &S.matrix, &yv.vector, 1.0, &dv.vector);
+  const size_t *rp = sy->S_row, *ci = sy->S_col;
+  const double *v = sy->S_val;
+  for (size_t i = 0; i < n; i++) {
+    double s = sy->aff[i];
+    for (size_t e = rp[i]; e < rp[i + 1]; e++)
+      s += v[e] * y[ci[e]];
+    dydt[i] = s;
+  }
   coning_flex_forces(p, sy, t, y, sy->L); /* the workspace's scratch */
-  gsl_matrix_const_view Ai = gsl_matrix_const_view_array(sy->Ainv, nq, nq);
-  gsl_vector_const_view Lv = gsl_vector_const_view_array(sy->L, nq);
-  gsl_vector_view acc = gsl_vector_subvector(&dv.vector, nq, nq);
-  gsl_blas_dgemv(CblasNoTrans, 1.0, &Ai.matrix, &Lv.vector, 1.0, &acc.vector);
+  double *acc = dydt + nq;
+  for (size_t j = 0; j < nq; j++) {
+    const double lj = sy->L[j];
+    if (lj == 0.0) continue;
+    const double *aj = sy->Ainv + j * nq;
+    for (size_t i = 0; i < nq; i++)
+      acc[i] += aj[i] * lj;
+  }
   return coning_rhs_status(dydt, n);
 }
 
