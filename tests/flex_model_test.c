@@ -249,6 +249,32 @@ static void test_jacobian(void)
   }
   /* unbalance torque rate: sinusoid, central difference error h^2 W^2/6 */
   CHECK(st > 0 && wt < 1e-6 * st, "dfdt error %g (scale %g)", wt, st);
+  /* the rhs (sparse products, issue 15) against Eq. (2) formed densely
+   * here: x' = S x + aff + [0; Ainv L(t, x)], with a force (L has its xi
+   * and eta entries) and the unbalance. Only the summation order differs:
+   * round-off, ~n eps of the largest product (1e-13 allowed). */
+  {
+    const coning_flex_sys *sy = ws;
+    const size_t nq = p->nq;
+    double *L = calloc(nq, sizeof *L);
+    coning_flex_forces(p, sy, t, y, L);
+    c.model->rhs(t, y, f1, p, ws);
+    double werr = 0, wsc = 0;
+    for (size_t i = 0; i < n; i++) {
+      double v = sy->aff[i], sc = fabs(v);
+      for (size_t j = 0; j < n; j++)
+        v += sy->S[i * n + j] * y[j], sc += fabs(sy->S[i * n + j] * y[j]);
+      if (i >= nq && i < 2 * nq)
+        for (size_t j = 0; j < nq; j++)
+          v += sy->Ainv[(i - nq) * nq + j] * L[j],
+              sc += fabs(sy->Ainv[(i - nq) * nq + j] * L[j]);
+      werr = fmax(werr, fabs(f1[i] - v));
+      wsc = fmax(wsc, sc);
+    }
+    CHECK(wsc > 0 && werr < 1e-13 * wsc, "rhs against dense Eq. (2): %g (%g)",
+          werr, wsc);
+    free(L);
+  }
   coning_model_ws_free(c.model, ws);
   free(y);
   teardown(&c);
