@@ -30,6 +30,8 @@ void coning_params_defaults(const coning_param *tab, size_t n, void *dst)
       *(int *)(base + q->offset) = isnan(q->def) ? 0 : (int)q->def;
       break;
     case CONING_VEC:
+    case CONING_RECORD:
+    case CONING_RECORDS: /* no records: each bound one gets its defaults */
       *(size_t *)(base + q->count_offset) = 0;
       break;
     case CONING_STR:
@@ -37,6 +39,29 @@ void coning_params_defaults(const coning_param *tab, size_t n, void *dst)
       break;
     }
   }
+}
+
+const coning_record_kind *coning_record_kind_find(const coning_param *q,
+                                                  const char *name)
+{
+  for (size_t k = 0; k < q->nkinds; k++)
+    if (q->kinds[k].name && !strcmp(q->kinds[k].name, name))
+      return &q->kinds[k];
+  return NULL;
+}
+
+const coning_record_kind *coning_record_kind_of(const coning_param *q,
+                                                const void *r)
+{
+  const int k = *(const int *)((const char *)r + q->kind_offset);
+  return k >= 0 && (size_t)k < q->nkinds ? &q->kinds[k] : NULL;
+}
+
+const void *coning_record_at(const coning_param *q, const void *base, size_t i)
+{
+  const char *b = base;
+  if (i >= *(const size_t *)(b + q->count_offset)) return NULL;
+  return b + q->offset + i * q->rec_size;
 }
 
 /* ---- the case's store of immutable data ---------------------------------- */
@@ -82,6 +107,38 @@ int coning_store_add(coning_store *s, void *obj, void (*free_fn)(void *),
   }
   s->v[s->n++] = (held){obj, free_fn};
   return CONING_OK;
+}
+
+const coning_quantity *coning_model_outputs(const coning_model *m,
+                                            const void *p, coning_quantity *buf)
+{
+  if (!m->outputs_for || !buf) return m->outputs;
+  memcpy(buf, m->outputs, m->noutputs * sizeof *buf);
+  m->outputs_for(p, buf);
+  return buf;
+}
+
+size_t coning_model_plots(const coning_model *m, const void *p, int *buf,
+                          size_t n)
+{
+  static const int first4[] = {0, 1, 2, 3, -1};
+  size_t k = 0;
+  if (n == 0) return 0;
+  if (m->plots_for) {
+    for (size_t i = 0; i < n; i++)
+      buf[i] = -1;
+    m->plots_for(p, buf, n);
+    buf[n - 1] = -1;
+    while (buf[k] >= 0 && (size_t)buf[k] < m->noutputs)
+      k++;
+    buf[k] = -1;
+    return k;
+  }
+  const int *pl = m->plot_outputs ? m->plot_outputs : first4;
+  for (; pl[k] >= 0 && k + 1 < n; k++)
+    buf[k] = pl[k];
+  buf[k] = -1;
+  return k;
 }
 
 /* ---- workspaces outside an integrator ------------------------------------ */
