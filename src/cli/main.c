@@ -480,12 +480,16 @@ static int parse_args(int argc, char **argv, cli_args *a)
   if (run && !a->outdir)
     return usage_error("run needs --out DIR (the output directory)%s%s", "",
                        "");
-  if (!run && (a->outdir || a->resume || a->threads || a->max_output_given))
+  if (!run && (a->outdir || a->resume || a->threads || a->max_output_given ||
+               a->netcdf || a->nshards || a->progress >= 0))
     return usage_error("check takes only a deck and --set (%s%s is for run)",
-                       a->outdir    ? "--out"
-                       : a->resume  ? "--resume"
-                       : a->threads ? "--threads"
-                                    : "--max-output",
+                       a->outdir          ? "--out"
+                       : a->resume        ? "--resume"
+                       : a->threads       ? "--threads"
+                       : a->netcdf        ? "--netcdf"
+                       : a->nshards       ? "--shard"
+                       : a->progress >= 0 ? "--progress"
+                                          : "--max-output",
                        "");
   return 0;
 }
