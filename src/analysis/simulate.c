@@ -204,9 +204,13 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
   coning_summary_result(job->summary, "time_constant_end", 1.0 / fabs(r1), "s",
                         "1/|rate| at the end");
   coning_summary_result(job->summary, "cone_cycle_mean_start", c0 * scale,
-                        x->outs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp,
+                        "cycle-mean cone angle over the first rate_window "
+                        "cycles");
   coning_summary_result(job->summary, "cone_cycle_mean_end", c1 * scale,
-                        x->outs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp,
+                        "cycle-mean cone angle over the last rate_window "
+                        "cycles");
   if (!job->out) return CONING_OK;
 
   /* the local rate history: centred windows */
@@ -357,13 +361,17 @@ static int sim_run(coning_job *job, coning_err *err)
   for (size_t i = 0; i < m->noutputs && x.nsamp; i++) {
     const coning_quantity *q = &x.outs[i];
     const char *u = coning_quantity_unit(q);
-    char nm[128];
+    char nm[128], doc[320];
+    /* the meaning of each, from the output's own (summary.json, report) */
     snprintf(nm, sizeof nm, "%s_final", q->name);
-    coning_summary_result(job->summary, nm, x.last[i] * q->scale, u, NULL);
+    snprintf(doc, sizeof doc, "at the end of the run: %s", q->doc);
+    coning_summary_result(job->summary, nm, x.last[i] * q->scale, u, doc);
     snprintf(nm, sizeof nm, "%s_max", q->name);
-    coning_summary_result(job->summary, nm, x.mx[i] * q->scale, u, NULL);
+    snprintf(doc, sizeof doc, "largest over the run: %s", q->doc);
+    coning_summary_result(job->summary, nm, x.mx[i] * q->scale, u, doc);
     snprintf(nm, sizeof nm, "%s_min", q->name);
-    coning_summary_result(job->summary, nm, x.mn[i] * q->scale, u, NULL);
+    snprintf(doc, sizeof doc, "smallest over the run: %s", q->doc);
+    coning_summary_result(job->summary, nm, x.mn[i] * q->scale, u, doc);
   }
   if (x.csv) {
     rc = coning_csv_commit(x.csv, err);
