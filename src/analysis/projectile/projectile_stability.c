@@ -419,10 +419,25 @@ static int sweeps(coning_job *job, const pstab_settings *s,
         "growth_S", "growth_F_mccoy", "growth_S_mccoy"};
     static const char *const u1[] = {"rad/s", "1",   "1",   "1",
                                      "1/s",   "1/s", "1/s", "1/s"};
+    static const char *const d1[] = {
+        "spin rate p of the sweep point",
+        "twist of the rifling that gives this spin at the velocity V "
+        "(calibers per turn)",
+        "gyroscopic stability factor S_g at this spin",
+        "stability margin S_d (2 - S_d) - 1/S_g (> 0: stable)",
+        "growth rate of the fast (nutation) arm, exact roots of the "
+        "linear theory (> 0 grows)",
+        "growth rate of the slow (precession) arm, exact roots",
+        "growth rate of the fast arm by McCoy's formula",
+        "growth rate of the slow arm by McCoy's formula"};
     coning_csv *csv;
     if ((rc =
              coning_csv_open(job->out, "spin_sweep.csv", 8, n1, u1, &csv, err)))
       goto out;
+    if ((rc = coning_csv_describe(csv, d1, err))) {
+      coning_csv_discard(csv);
+      goto out;
+    }
     for (size_t i = 0; i < n && !rc; i++) {
       const double pr = PP[i] * PtoP, sg = coning_bal_sg(PP[i], Me);
       double row[8] = {pr,    2.0 * M_PI * p->V / (pr * p->d_tw),
@@ -439,8 +454,19 @@ static int sweeps(coning_job *job, const pstab_settings *s,
                                      "growth_F",       "growth_S",
                                      "growth_F_mccoy", "growth_S_mccoy"};
     static const char *const u2[] = {"1", "1", "1/s", "1/s", "1/s", "1/s"};
-    if (!rc && !(rc = coning_csv_open(job->out, "magnus_sweep.csv", 6, n2, u2,
-                                      &csv, err))) {
+    static const char *const d2[] = {
+        "Magnus moment coefficient C_Mpa of the sweep point (per pd/V)",
+        "dynamic stability factor S_d at this C_Mpa",
+        "growth rate of the fast (nutation) arm, exact roots (> 0 grows)",
+        "growth rate of the slow (precession) arm, exact roots",
+        "growth rate of the fast arm by McCoy's formula",
+        "growth rate of the slow arm by McCoy's formula"};
+    if (!rc &&
+        !(rc = coning_csv_open(job->out, "magnus_sweep.csv", 6, n2, u2, &csv,
+                               err)) &&
+        (rc = coning_csv_describe(csv, d2, err)))
+      coning_csv_discard(csv);
+    else if (!rc) {
       for (size_t i = 0; i < n && !rc; i++) {
         double row[6] = {X[i], coning_bal_sd(g->H, TT[i]), HF[i], HS[i], NF[i],
                          NS[i]};
