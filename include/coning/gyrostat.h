@@ -48,6 +48,14 @@ void coning_gyro_momentum(const coning_gyro_params *p, const double y[],
                           double H[3]);
 double coning_gyro_energy(const coning_gyro_params *p, const double y[]);
 
+/* Analytic Jacobian of the right-hand side (the model's jac) and the steady
+ * spin with its reduction for linear_stability (the model's steady);
+ * src/models/gyrostat_steady.c. */
+int coning_gyro_jac(double t, const double y[], double *dfdy, double dfdt[],
+                    const void *p, void *ws);
+int coning_gyro_steady(const void *p, void *ws, coning_steady *s,
+                       coning_err *err);
+
 #ifdef __cplusplus
 }
 #endif

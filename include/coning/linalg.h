@@ -16,6 +16,11 @@ extern "C" {
 int coning_eig(size_t n, double *a, double *wr, double *wi, double *vr,
                coning_err *err);
 
+/* As coning_eig, with left eigenvectors too (vl: u^H a = lambda u^H, same
+ * packing; either of vl, vr may be NULL). */
+int coning_eig_lr(size_t n, double *a, double *wr, double *wi, double *vl,
+                  double *vr, coning_err *err);
+
 /* Generalised symmetric-definite K x = w^2 M x (row-major, both destroyed;
  * on return k holds the M-normalised eigenvectors as columns, w2 ascending). */
 int coning_eig_sym_gen(size_t n, double *k, double *m, double *w2,

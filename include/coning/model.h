@@ -117,6 +117,106 @@ typedef struct {
   coning_store *store;       /* takes what derive() loads (immutable) */
 } coning_derive_ctx;
 
+/* ---- steady motion (the linear_stability analysis) -------------------------
+ * A model with a steady motion declares it through the `steady` hook: the
+ * state on it, the coordinates to linearise in (the state components kept,
+ * the cyclic ones -- attitude, rotor angles -- dropped; or a chart of the
+ * model's own when its state is singular there), what each coordinate is
+ * (to label modes), the directions of the zero roots (cyclic coordinates
+ * kept, conserved quantities), and optionally a period (a periodic steady
+ * motion: Floquet multipliers) and the classical energy-sink estimate of
+ * each damper. docs/linear-stability.md. */
+enum {
+  CONING_STEADY_MAX_NULL = 12, /* zero-root directions of either kind */
+  CONING_STEADY_MAX_SINK = 8   /* dampers with an energy-sink estimate */
+};
+
+/* What a coordinate of the linearisation is (the label of a mode whose
+ * eigenvector it dominates). */
+typedef enum {
+  CONING_COORD_OTHER = 0,
+  CONING_COORD_NUTATION, /* transverse rates or tilt of the spin axis */
+  CONING_COORD_SPIN,     /* axial rate of the main body */
+  CONING_COORD_ROTOR,    /* rotor rate, momentum or angle */
+  CONING_COORD_DAMPER,   /* a nutation damper */
+  CONING_COORD_FLEX,     /* an appendage's modal coordinate */
+  CONING_COORD_CONTROL,  /* controller state, controlled pointing angle */
+  CONING_COORD_ATTITUDE, /* attitude angle kept (orbit frame, momentum
+                            direction) */
+  CONING_COORD_PATH,     /* flight path (missiles) */
+  CONING_COORD_NKIND
+} coning_coord_kind;
+
+/* The classical energy-sink estimate for one damper (linear_stability.md
+ * 5.1, references.md R1, R4, R6): the damper driven by the rigid nutation
+ * of unit transverse-rate amplitude, its reaction ignored. */
+typedef struct {
+  char name[32]; /* "ring damper" */
+  double lambda; /* nutation frequency seen in the damper's carrier
+                    (H/I_t - nu, signed), rad/s */
+  double D;      /* cycle-averaged dissipation at unit transverse-rate
+                    amplitude, W s^2/rad^2 */
+  double sigma;  /* decay rate of the nutation it predicts, 1/s (> 0:
+                    decays): D H / (lambda I_t^2) */
+  double r;      /* mode-splitting parameter Omega_c^2/(Delta^2 +
+                    (zeta omega_d)^2) (5.3): unreliable above 0.05; NAN if
+                    not known */
+} coning_sink;
+
+/* Filled by the hook. The caller sets dim (the model's dim(p)) and the
+ * arrays, each of capacity dim (null and cons: CONING_STEADY_MAX_NULL rows
+ * of dim), zeroes the rest, and calls m->steady(p, ws, s, err). */
+typedef struct coning_steady {
+  size_t dim;    /* capacity (set by the caller) */
+  double t0;     /* time of the steady state (0 when autonomous) */
+  double *y;     /* [dim] the full state on the steady motion at t0 */
+  size_t n;      /* coordinates of the linearisation */
+  size_t *idx;   /* [dim] idx[0..n): the state components kept (f NULL) */
+  double *x;     /* [dim] the steady point in the coordinates (f set;
+                    else the caller copies y[idx]) */
+  double *scale; /* [dim] natural size of coordinate i (difference step,
+                    eigenvector shares): |w0| for rates, 1 rad ... */
+  int *kind;     /* [dim] coning_coord_kind of coordinate i */
+  int *group;    /* [dim] coordinates of one degree of freedom (a position
+                    and its rate) share a group id; -1: its own */
+  double period; /* 0: an equilibrium of the coordinates (eigenvalues);
+                    > 0: periodic, of this period (Floquet, needs f NULL) */
+  size_t nnull;  /* right null directions: cyclic coordinates kept, the
+                    tangent of a family of steady motions */
+  double *null;  /* row k (n values) at null + k * dim */
+  const char *null_name[CONING_STEADY_MAX_NULL];
+  size_t ncons; /* conserved quantities: their gradients at the steady
+                    motion are left null vectors of the Jacobian */
+  double *cons; /* row k (n values) at cons + k * dim */
+  const char *cons_name[CONING_STEADY_MAX_NULL];
+  coning_sink sink[CONING_STEADY_MAX_SINK];
+  size_t nsink;
+  double nutation; /* expected nutation frequency in these coordinates
+                      (rad/s; NAN: none): picks the mode the energy-sink
+                      estimates are compared with */
+  int forced;      /* 1: additive forcing (unbalance, jets, a constant
+                      torque) is left out: the residual is not checked */
+  char note[200];  /* the frame and what was removed, one line */
+  /* A chart of the model's own (its state is singular on the steady
+   * motion): the right-hand side in the n coordinates x, its analytic
+   * Jacobian (row-major n x n, may be NULL) and coordinate names. NULL:
+   * the model's rhs, jac and state_name on the kept components. */
+  int (*f)(double t, const double x[], double dxdt[], const void *p, void *ws);
+  int (*jac)(double t, const double x[], double *J, const void *p, void *ws);
+  const char *(*name)(const void *p, size_t i);
+} coning_steady;
+
+/* Append state component i as a coordinate; returns its index. */
+size_t coning_steady_keep(coning_steady *s, size_t i, int kind, double scale,
+                          int group);
+/* A zeroed row for a right null direction / conserved-quantity gradient
+ * named `name` (static text), or NULL when all CONING_STEADY_MAX_NULL are
+ * used. */
+double *coning_steady_null(coning_steady *s, const char *name);
+double *coning_steady_cons(coning_steady *s, const char *name);
+/* A damper's estimate (NULL when all CONING_STEADY_MAX_SINK are used). */
+coning_sink *coning_steady_sink(coning_steady *s, const char *name);
+
 typedef struct coning_model coning_model;
 
 struct coning_model {
@@ -184,6 +284,11 @@ struct coning_model {
   /* Cone angle (rad) beyond which the model's equations do not hold (small-
    * angle linearisations); `simulate` stops there. 0: no limit. */
   double cone_valid_max;
+
+  /* The steady motion for linear_stability (see coning_steady), or NULL:
+   * the model has none. CONING_EINPUT naming the key when these
+   * parameters have none (a constant torque, a burn). */
+  int (*steady)(const void *p, void *ws, coning_steady *s, coning_err *err);
 };
 
 /* A workspace of m for derived parameters p, for evaluating rhs, jac or

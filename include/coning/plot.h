@@ -31,9 +31,23 @@ enum {
   CONING_LEGEND_BOTTOM_LEFT
 };
 
+/* A map drawn under a panel's series: nx x ny cells (z[iy * nx + ix], NAN
+ * blank) whose centres run evenly from (x0, y0) to (x1, y1) -- in log10
+ * when the panel's axis is log -- coloured on a diverging scale (blue
+ * below zero, white at zero, red above; |z| clipped at zmax), with a
+ * colour bar labelled zlabel on the right. */
+typedef struct {
+  const double *z;
+  size_t nx, ny;
+  double x0, x1, y0, y1; /* data coordinates of the first and last centres */
+  double zmax;           /* colour-scale limit (0: max |z|) */
+  const char *zlabel;    /* colour-bar label, or NULL */
+} coning_image;
+
 typedef struct {
   const char *title, *xlabel, *ylabel;
-  int logx, logy; /* log10 axes (non-positive values dropped) */
+  const coning_image *image; /* a map under the series, or NULL */
+  int logx, logy;            /* log10 axes (non-positive values dropped) */
   coning_series series[CONING_PLOT_MAX_SERIES];
   size_t nseries;
   double xmin, xmax, ymin, ymax; /* all zero: from the data */

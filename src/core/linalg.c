@@ -27,6 +27,21 @@ int coning_eig(size_t n, double *a, double *wr, double *wi, double *vr,
   return CONING_OK;
 }
 
+int coning_eig_lr(size_t n, double *a, double *wr, double *wi, double *vl,
+                  double *vr, coning_err *err)
+{
+  if (n == 0) return CONING_OK;
+  lapack_int nn = (lapack_int)n;
+  lapack_int info =
+      LAPACKE_dgeev(LAPACK_ROW_MAJOR, vl ? 'V' : 'N', vr ? 'V' : 'N', nn, a, nn,
+                    wr, wi, vl, nn, vr, nn);
+  if (info != 0)
+    return coning_errf(err, CONING_ENUMERIC,
+                       "eigenvalues: LAPACKE_dgeev failed (info %d, n %zu)",
+                       (int)info, n);
+  return CONING_OK;
+}
+
 int coning_eig_sym_gen(size_t n, double *k, double *m, double *w2,
                        coning_err *err)
 {

@@ -1,6 +1,8 @@
 /* src/core/model.c -- parameter-table helpers shared by every model, the
- * case's store of immutable data and workspaces outside an integrator. */
+ * case's store of immutable data, workspaces outside an integrator and the
+ * steady-motion helpers. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "coning/model.h"
@@ -111,4 +113,47 @@ int coning_model_derive(const coning_model *m, void *p, coning_err *err)
 {
   const coning_derive_ctx ctx = {NULL, NULL};
   return m->derive ? m->derive(p, &ctx, err) : CONING_OK;
+}
+
+/* ---- steady-motion helpers ------------------------------------------------ */
+
+size_t coning_steady_keep(coning_steady *s, size_t i, int kind, double scale,
+                          int group)
+{
+  const size_t k = s->n++;
+  s->idx[k] = i;
+  s->kind[k] = kind;
+  s->scale[k] = scale;
+  s->group[k] = group;
+  return k;
+}
+
+static double *zero_row(double *rows, size_t *nrow, const char **names,
+                        const char *name, size_t dim)
+{
+  if (*nrow >= CONING_STEADY_MAX_NULL) return NULL;
+  double *r = rows + *nrow * dim;
+  memset(r, 0, dim * sizeof *r);
+  names[(*nrow)++] = name;
+  return r;
+}
+
+double *coning_steady_null(coning_steady *s, const char *name)
+{
+  return zero_row(s->null, &s->nnull, s->null_name, name, s->dim);
+}
+
+double *coning_steady_cons(coning_steady *s, const char *name)
+{
+  return zero_row(s->cons, &s->ncons, s->cons_name, name, s->dim);
+}
+
+coning_sink *coning_steady_sink(coning_steady *s, const char *name)
+{
+  if (s->nsink >= CONING_STEADY_MAX_SINK) return NULL;
+  coning_sink *k = &s->sink[s->nsink++];
+  memset(k, 0, sizeof *k);
+  snprintf(k->name, sizeof k->name, "%s", name);
+  k->r = NAN;
+  return k;
 }

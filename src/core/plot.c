@@ -135,6 +135,71 @@ static int span_decades(const coning_panel *p, int y)
   return hi > lo && log10(hi / lo) >= 1.0;
 }
 
+/* Colour map 1: blue (z = -zmax) through white (0) to red (+zmax). */
+static void diverging(void)
+{
+  PLFLT pos[3] = {0.0, 0.5, 1.0};
+  PLFLT r[3] = {0.13, 1.0, 0.80}, g[3] = {0.40, 1.0, 0.10},
+        b[3] = {0.75, 1.0, 0.12};
+  plscmap1n(256);
+  plscmap1l(1, 3, pos, r, g, b, NULL);
+}
+
+/* The map cells in the current window, then its colour bar in a strip to
+ * the right of the panel (0.87-0.90 of the cell width). */
+static void draw_image(const coning_image *im, int logx, int logy, double c0,
+                       double cw, double r0, double ch, int grid, double cs)
+{
+  if (!im->z || im->nx == 0 || im->ny == 0) return;
+  double zmax = im->zmax;
+  if (!(zmax > 0)) {
+    zmax = 0;
+    for (size_t i = 0; i < im->nx * im->ny; i++)
+      if (isfinite(im->z[i])) zmax = fmax(zmax, fabs(im->z[i]));
+    if (!(zmax > 0)) zmax = 1;
+  }
+  diverging();
+  /* PLplot wants z[ix][iy] */
+  PLFLT **zz = NULL;
+  plAlloc2dGrid(&zz, (PLINT)im->nx, (PLINT)im->ny);
+  if (!zz) return;
+  for (size_t ix = 0; ix < im->nx; ix++)
+    for (size_t iy = 0; iy < im->ny; iy++) {
+      const double v = im->z[iy * im->nx + ix];
+      /* blank cells: PLplot skips values outside [valuemin, valuemax] */
+      zz[ix][iy] = isfinite(v) ? fmax(-zmax, fmin(zmax, v)) : 2.0 * zmax;
+    }
+  const double ax0 = tr(im->x0, logx), ax1 = tr(im->x1, logx);
+  const double ay0 = tr(im->y0, logy), ay1 = tr(im->y1, logy);
+  const double hx = im->nx > 1 ? 0.5 * (ax1 - ax0) / (double)(im->nx - 1) : 0.5;
+  const double hy = im->ny > 1 ? 0.5 * (ay1 - ay0) / (double)(im->ny - 1) : 0.5;
+  plimagefr((PLFLT_MATRIX)zz, (PLINT)im->nx, (PLINT)im->ny, ax0 - hx, ax1 + hx,
+            ay0 - hy, ay1 + hy, -zmax, zmax, -zmax, zmax, NULL, NULL);
+  plFree2dGrid(zz, (PLINT)im->nx, (PLINT)im->ny);
+  /* colour bar: a 1 x 101 strip from -zmax to zmax */
+  PLFLT **bar = NULL;
+  plAlloc2dGrid(&bar, 1, 101);
+  if (!bar) return;
+  for (int k = 0; k < 101; k++)
+    bar[0][k] = -zmax + 2.0 * zmax * k / 100.0;
+  PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
+  plgvpd(&vx0, &vx1, &vy0, &vy1);
+  plgvpw(&wx0, &wx1, &wy0, &wy1);
+  (void)grid, (void)r0, (void)ch;
+  plvpor(c0 + 0.875 * cw, c0 + 0.895 * cw, vy0, vy1);
+  plwind(0, 1, -zmax, zmax);
+  plimagefr((PLFLT_MATRIX)bar, 1, 101, 0, 1, -zmax, zmax, -zmax, zmax, -zmax,
+            zmax, NULL, NULL);
+  plFree2dGrid(bar, 1, 101);
+  plcol0(1);
+  plschr(0, 0.8 * cs);
+  plbox("bc", 0, 0, "bcmstv", 0, 0);
+  if (im->zlabel) plmtex("r", 5.0, 0.5, 0.5, im->zlabel);
+  /* back to the panel */
+  plvpor(vx0, vx1, vy0, vy1);
+  plwind(wx0, wx1, wy0, wy1);
+}
+
 /* Panels are laid out by hand on one page (not plssub) so that a page
  * title can span the whole width. (c0, r0)-(c1, r1): the panel's cell in
  * normalised page coordinates. */
@@ -150,8 +215,25 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
   const double cw = c1 - c0, ch = r1 - r0;
   plvpor(c0 + (grid ? 0.14 : 0.1) * cw, c0 + 0.95 * cw, r0 + 0.17 * ch,
          r0 + 0.85 * ch);
+  if (p->image) { /* room for the colour bar on the right */
+    plvpor(c0 + (grid ? 0.14 : 0.1) * cw, c0 + 0.85 * cw, r0 + 0.17 * ch,
+           r0 + 0.85 * ch);
+  }
   panel_limits(p, &x0, &x1, &y0, &y1);
+  if (p->image && !(p->xmin != 0 || p->xmax != 0)) {
+    /* the map sets the window: cell edges half a cell beyond the centres */
+    const coning_image *im = p->image;
+    const double ax0 = tr(im->x0, p->logx), ax1 = tr(im->x1, p->logx);
+    const double ay0 = tr(im->y0, p->logy), ay1 = tr(im->y1, p->logy);
+    const double hx =
+        im->nx > 1 ? 0.5 * (ax1 - ax0) / (double)(im->nx - 1) : 0.5;
+    const double hy =
+        im->ny > 1 ? 0.5 * (ay1 - ay0) / (double)(im->ny - 1) : 0.5;
+    x0 = ax0 - hx, x1 = ax1 + hx, y0 = ay0 - hy, y1 = ay1 + hy;
+  }
   plwind(x0, x1, y0, y1);
+  if (p->image)
+    draw_image(p->image, p->logx, p->logy, c0, cw, r0, ch, grid, cs);
   plcol0(1);
   plschr(0, 0.9 * cs);
   plsmaj(0, cs);

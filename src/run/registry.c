@@ -6,6 +6,7 @@
 /* the generic ones: any model, any deck */
 extern const coning_analysis coning_analysis_simulate;
 extern const coning_analysis coning_analysis_sweep;
+extern const coning_analysis coning_analysis_linear_stability;
 /* seed 000: Fig. 7; Eqs. 13-21; Figs. 8-10 */
 extern const coning_analysis coning_analysis_cone_sweep;
 extern const coning_analysis coning_analysis_interface_theory;
@@ -28,6 +29,7 @@ extern const coning_analysis coning_analysis_roll_resonance;
 static const coning_analysis *const analyses[] = {
     &coning_analysis_simulate,
     &coning_analysis_sweep,
+    &coning_analysis_linear_stability,
     &coning_analysis_cone_sweep,
     &coning_analysis_interface_theory,
     &coning_analysis_cr_map,
