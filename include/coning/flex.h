@@ -146,6 +146,12 @@ typedef struct {
 
 extern const coning_model coning_model_flexible_dualspin;
 
+/* The steady motion for linear_stability (the model's steady hook;
+ * src/models/flex/flexible_dualspin_steady.c); ws is the model's
+ * workspace (the assembled system). */
+int coning_flex_steady(const void *p, void *ws, coning_steady *s,
+                       coning_err *err);
+
 /* Assemble the system of derived p (NULL with err on failure; the mass
  * matrix A was checked positive definite by derive()). */
 coning_flex_sys *coning_flex_sys_alloc(const coning_flex_params *p,

@@ -73,7 +73,7 @@ typedef struct {
 /* The energy sink beside the nutation root. */
 typedef struct {
   int have;             /* the model gave estimates and a nutation root
-                            was found */
+                           was found */
   double sigma;         /* sum of the dampers' rates, 1/s (> 0 decays) */
   double eig_rate;      /* -Re of the nutation root, 1/s */
   double ratio;         /* eig_rate / sigma */
@@ -81,7 +81,7 @@ typedef struct {
   int unreliable;       /* r_max > 0.05 (resonant damper) */
   int cancelling;       /* |sum| < 0.1 sum |sigma_j| (signs compete) */
   int carrier_resonant; /* a carrier turns near the inertial nutation
-                            rate (|lambda_K| small): 0/0 in sigma_j */
+                           rate (|lambda_K| small): 0/0 in sigma_j */
   int sign_agrees;      /* sign of sigma == sign of eig_rate */
 } coning_linstab_sink;
 
@@ -110,7 +110,7 @@ typedef struct {
                                  -1: none */
   coning_linstab_sink sink;
   const double *J; /* n x n row-major: the Jacobian (or the
-                                 monodromy matrix when periodic) */
+                      monodromy matrix when periodic) */
   const coning_steady *steady;
 } coning_linstab_result;
 

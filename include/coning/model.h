@@ -165,28 +165,31 @@ typedef struct {
 
 /* Filled by the hook. The caller sets dim (the model's dim(p)) and the
  * arrays, each of capacity dim (null and cons: CONING_STEADY_MAX_NULL rows
- * of dim), zeroes the rest, and calls m->steady(p, ws, s, err). */
+ * of dim), zeroes the rest (weights 1), and calls m->steady(p, ws, s,
+ * err). */
 typedef struct coning_steady {
-  size_t dim;    /* capacity (set by the caller) */
-  double t0;     /* time of the steady state (0 when autonomous) */
-  double *y;     /* [dim] the full state on the steady motion at t0 */
-  size_t n;      /* coordinates of the linearisation */
-  size_t *idx;   /* [dim] idx[0..n): the state components kept (f NULL) */
-  double *x;     /* [dim] the steady point in the coordinates (f set;
-                    else the caller copies y[idx]) */
-  double *scale; /* [dim] natural size of coordinate i (difference step,
-                    eigenvector shares): |w0| for rates, 1 rad ... */
-  int *kind;     /* [dim] coning_coord_kind of coordinate i */
-  int *group;    /* [dim] coordinates of one degree of freedom (a position
-                    and its rate) share a group id; -1: its own */
-  double period; /* 0: an equilibrium of the coordinates (eigenvalues);
-                    > 0: periodic, of this period (Floquet, needs f NULL) */
-  size_t nnull;  /* right null directions: cyclic coordinates kept, the
-                    tangent of a family of steady motions */
-  double *null;  /* row k (n values) at null + k * dim */
+  size_t dim;     /* capacity (set by the caller) */
+  double t0;      /* time of the steady state (0 when autonomous) */
+  double *y;      /* [dim] the full state on the steady motion at t0 */
+  size_t n;       /* coordinates of the linearisation */
+  size_t *idx;    /* [dim] idx[0..n): the state components kept (f NULL) */
+  double *x;      /* [dim] the steady point in the coordinates (f set;
+                     else the caller copies y[idx]) */
+  double *scale;  /* [dim] natural size of coordinate i (difference step,
+                     eigenvector shares): |w0| for rates, 1 rad ... */
+  double *weight; /* [dim] energy weight of coordinate i (1 unless set):
+                     its share of a mode is weight_i |v_i / scale_i|^2 */
+  int *kind;      /* [dim] coning_coord_kind of coordinate i */
+  int *group;     /* [dim] coordinates of one degree of freedom (a position
+                     and its rate) share a group id; -1: its own */
+  double period;  /* 0: an equilibrium of the coordinates (eigenvalues);
+                     > 0: periodic, of this period (Floquet, needs f NULL) */
+  size_t nnull;   /* right null directions: cyclic coordinates kept, the
+                     tangent of a family of steady motions */
+  double *null;   /* row k (n values) at null + k * dim */
   const char *null_name[CONING_STEADY_MAX_NULL];
   size_t ncons; /* conserved quantities: their gradients at the steady
-                    motion are left null vectors of the Jacobian */
+                   motion are left null vectors of the Jacobian */
   double *cons; /* row k (n values) at cons + k * dim */
   const char *cons_name[CONING_STEADY_MAX_NULL];
   coning_sink sink[CONING_STEADY_MAX_SINK];
@@ -203,7 +206,15 @@ typedef struct coning_steady {
    * the model's rhs, jac and state_name on the kept components. */
   int (*f)(double t, const double x[], double dxdt[], const void *p, void *ws);
   int (*jac)(double t, const double x[], double *J, const void *p, void *ws);
+  /* Coordinate names (with or without a chart; NULL: the model's
+   * state_name of the kept component). */
   const char *(*name)(const void *p, size_t i);
+  /* Energy of each coordinate in a mode (optional): e[i], i < n, for the
+   * root sr + i si with right eigenvector vr + i vi (the coordinates' own
+   * units); the mode is named by the largest. NULL: the shares of
+   * |v_i / scale_i|^2. */
+  void (*energy)(const void *p, void *ws, const double *vr, const double *vi,
+                 double sr, double si, double e[]);
 } coning_steady;
 
 /* Append state component i as a coordinate; returns its index. */

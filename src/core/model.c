@@ -124,6 +124,7 @@ size_t coning_steady_keep(coning_steady *s, size_t i, int kind, double scale,
   s->idx[k] = i;
   s->kind[k] = kind;
   s->scale[k] = scale;
+  s->weight[k] = 1.0;
   s->group[k] = group;
   return k;
 }

@@ -52,12 +52,12 @@ struct coning_linstab {
   size_t cap; /* dim capacity of every array */
   /* the steady motion */
   coning_steady st;
-  double *y, *x, *scale, *nullrows, *consrows;
+  double *y, *x, *scale, *weight, *nullrows, *consrows;
   size_t *idx;
   int *kind, *group;
   /* scratch */
   double *yy, *fy, *fp, *fm, *xp;
-  double *J, *J2, *A, *vl, *vr, *wr, *wi, *basisN, *basisC;
+  double *J, *J2, *A, *vl, *vr, *wr, *wi, *basisN, *basisC, *en;
   coning_linstab_mode *modes;
   coning_linstab_result r;
   const void *p; /* parameters of the evaluation in progress */
@@ -80,17 +80,17 @@ void coning_linstab_opts_default(coning_linstab_opts *o)
 
 static void free_arrays(coning_linstab *w)
 {
-  free(w->y), free(w->x), free(w->scale), free(w->nullrows);
+  free(w->y), free(w->x), free(w->scale), free(w->weight), free(w->nullrows);
   free(w->consrows), free(w->idx), free(w->kind), free(w->group);
   free(w->yy), free(w->fy), free(w->fp), free(w->fm), free(w->xp);
   free(w->J), free(w->J2), free(w->A), free(w->vl), free(w->vr);
-  free(w->wr), free(w->wi), free(w->basisN), free(w->basisC);
+  free(w->wr), free(w->wi), free(w->basisN), free(w->basisC), free(w->en);
   free(w->modes);
-  w->y = w->x = w->scale = w->nullrows = w->consrows = NULL;
+  w->y = w->x = w->scale = w->weight = w->nullrows = w->consrows = NULL;
   w->idx = NULL, w->kind = w->group = NULL;
   w->yy = w->fy = w->fp = w->fm = w->xp = NULL;
   w->J = w->J2 = w->A = w->vl = w->vr = w->wr = w->wi = NULL;
-  w->basisN = w->basisC = NULL;
+  w->basisN = w->basisC = w->en = NULL;
   w->modes = NULL;
   w->cap = 0;
 }
@@ -103,6 +103,7 @@ static int grow(coning_linstab *w, size_t dim, coning_err *err)
   w->y = malloc(d * sizeof *w->y);
   w->x = malloc(d * sizeof *w->x);
   w->scale = malloc(d * sizeof *w->scale);
+  w->weight = malloc(d * sizeof *w->weight);
   w->nullrows = malloc(CONING_STEADY_MAX_NULL * d * sizeof *w->nullrows);
   w->consrows = malloc(CONING_STEADY_MAX_NULL * d * sizeof *w->consrows);
   w->idx = malloc(d * sizeof *w->idx);
@@ -122,11 +123,13 @@ static int grow(coning_linstab *w, size_t dim, coning_err *err)
   w->wi = malloc(d * sizeof *w->wi);
   w->basisN = malloc(k * d * sizeof *w->basisN);
   w->basisC = malloc(k * d * sizeof *w->basisC);
+  w->en = malloc(3 * d * sizeof *w->en);
   w->modes = malloc(d * sizeof *w->modes);
-  if (!w->y || !w->x || !w->scale || !w->nullrows || !w->consrows || !w->idx ||
-      !w->kind || !w->group || !w->yy || !w->fy || !w->fp || !w->fm || !w->xp ||
-      !w->J || !w->J2 || !w->A || !w->vl || !w->vr || !w->wr || !w->wi ||
-      !w->basisN || !w->basisC || !w->modes) {
+  if (!w->y || !w->x || !w->scale || !w->weight || !w->nullrows ||
+      !w->consrows || !w->idx || !w->kind || !w->group || !w->yy || !w->fy ||
+      !w->fp || !w->fm || !w->xp || !w->J || !w->J2 || !w->A || !w->vl ||
+      !w->vr || !w->wr || !w->wi || !w->basisN || !w->basisC || !w->en ||
+      !w->modes) {
     free_arrays(w);
     return coning_errf(err, CONING_ENOMEM,
                        "linear stability: out of memory (dimension %zu)", dim);
@@ -188,13 +191,16 @@ const char *coning_linstab_coord_name(const coning_linstab *w, size_t i,
   const coning_steady *s = &w->st;
   const char *nm = NULL;
   if (i < s->n) {
-    if (s->f)
-      nm = s->name ? s->name(w->p, i) : NULL;
-    else if (w->m->state_name)
+    if (s->name)
+      nm = s->name(w->p, i);
+    else if (!s->f && w->m->state_name)
       nm = w->m->state_name(w->p, s->idx[i]);
   }
   if (nm) return nm;
-  snprintf(buf, len, "x[%zu]", i);
+  if (s->f || i >= s->n)
+    snprintf(buf, len, "x[%zu]", i);
+  else
+    snprintf(buf, len, "y[%zu]", s->idx[i]);
   return buf;
 }
 
@@ -487,28 +493,53 @@ static int roots(coning_linstab *w, const double *M, double T, coning_err *err)
         li[i] = pair ? w->vl[i * n + j + 1] * s->scale[i] : 0.0;
       }
     }
-    /* the dominant group of the scaled right vector */
-    double tot = 0, best = -1;
-    size_t bi = 0;
-    for (size_t i = 0; i < n; i++)
-      tot += zr[i] * zr[i] + zi[i] * zi[i];
+    /* the dominant kind of the scaled right vector: each group (a
+     * position and its rate) counts by the mean of its members' |z_i|^2
+     * (kinetic and potential shares of an oscillator are equal on
+     * average), the groups summed by kind; the coordinate named is the
+     * largest member of that kind */
+    double kshare[CONING_COORD_NKIND] = {0}, tot = 0;
     for (size_t i = 0; i < n; i++) {
-      if (s->group[i] >= 0) {
-        int first = 1;
-        for (size_t q = 0; q < i && first; q++)
-          first = s->group[q] != s->group[i];
-        if (!first) continue;
+      size_t cnt = 0;
+      if (s->group[i] >= 0)
+        for (size_t q = 0; q < n; q++)
+          cnt += s->group[q] == s->group[i];
+      const double a = s->weight[i] * (zr[i] * zr[i] + zi[i] * zi[i]) /
+                       (double)(cnt ? cnt : 1);
+      const int kd = s->kind[i] >= 0 && s->kind[i] < CONING_COORD_NKIND
+                         ? s->kind[i]
+                         : CONING_COORD_OTHER;
+      kshare[kd] += a;
+      tot += a;
+    }
+    int bk = 0;
+    for (int q = 1; q < CONING_COORD_NKIND; q++)
+      if (kshare[q] > kshare[bk]) bk = q;
+    size_t bi = 0;
+    double best = -1;
+    for (size_t i = 0; i < n; i++) {
+      const int kd = s->kind[i] >= 0 && s->kind[i] < CONING_COORD_NKIND
+                         ? s->kind[i]
+                         : CONING_COORD_OTHER;
+      const double a = s->weight[i] * (zr[i] * zr[i] + zi[i] * zi[i]);
+      if (kd == bk && a > best) best = a, bi = i;
+    }
+    best = kshare[bk];
+    if (s->energy) {
+      /* the model's energy split (unscaled vector): the largest names it */
+      double *e = w->en, *ur = e + n, *ui = ur + n;
+      for (size_t i = 0; i < n; i++) {
+        ur[i] = w->vr[i * n + j];
+        ui[i] = pair ? w->vr[i * n + j + 1] : 0.0;
       }
-      double g = 0;
-      size_t gi = i;
-      double gmax = -1;
-      for (size_t q = i; q < n; q++) {
-        if (q != i && (s->group[i] < 0 || s->group[q] != s->group[i])) continue;
-        const double a = zr[q] * zr[q] + zi[q] * zi[q];
-        g += a;
-        if (a > gmax) gmax = a, gi = q;
+      s->energy(w->p, w->ws, ur, ui, re, im, e);
+      double et = 0, em = -INFINITY;
+      for (size_t i = 0; i < n; i++) {
+        et += fabs(e[i]);
+        if (e[i] > em) em = e[i], bi = i;
       }
-      if (g > best) best = g, bi = gi;
+      best = em;
+      tot = et;
     }
     md->coord = (int)bi;
     md->share = tot > 0 ? best / tot : 0.0;
@@ -601,6 +632,12 @@ static void nutation_and_sink(coning_linstab *w)
           isfinite(s->nutation) ? fabs(md->freq - fabs(s->nutation)) : -md->re;
       if (d < best) best = d, r->nutation = (int)k;
     }
+  /* not a nutation root when the model expected one at a frequency a
+   * factor 2 away (the mode it describes does not exist here) */
+  if (r->nutation >= 0 && isfinite(s->nutation) && fabs(s->nutation) > 0) {
+    const double q = w->modes[r->nutation].freq / fabs(s->nutation);
+    if (!(q > 0.5 && q < 2.0)) r->nutation = -1;
+  }
   coning_linstab_sink *k = &r->sink;
   memset(k, 0, sizeof *k);
   k->sigma = k->eig_rate = k->ratio = k->r_max = NAN;
@@ -806,6 +843,9 @@ int coning_linstab_eval(coning_linstab *w, const void *p,
   memset(s, 0, sizeof *s);
   s->dim = dim;
   s->y = w->y, s->x = w->x, s->idx = w->idx, s->scale = w->scale;
+  s->weight = w->weight;
+  for (size_t i = 0; i < dim; i++)
+    w->weight[i] = 1.0;
   s->kind = w->kind, s->group = w->group;
   s->null = w->nullrows, s->cons = w->consrows;
   s->nutation = NAN;

@@ -40,6 +40,9 @@ int coning_aec_ws_integ(const coning_aec_ws *w, const double *x,
                         const double *y, double top, double *v);
 const char *coning_aec_state_name(const void *p, size_t i);
 size_t coning_aec_dim(const void *p);
+/* The steady motion of both models for linear_stability (aec_steady.c). */
+int coning_aec_steady(const void *p, void *ws, coning_steady *s,
+                      coning_err *err);
 void coning_aec_momentum(const coning_aec_params *p, const double y[],
                          double *H1, double *H2);
 #include <math.h>

@@ -121,6 +121,7 @@ const coning_model coning_model_aec_spinning = {
     .rhs = rhs,
     .output = coning_aec_outputs,
     .state_name = coning_aec_state_name,
+    .steady = coning_aec_steady,
     .cone_output = O_CONE,
     .phase_output = O_H1,
     .plot_outputs = coning_aec_plot_outputs,

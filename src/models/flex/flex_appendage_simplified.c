@@ -18,6 +18,7 @@
  * roots are s = i V sigma0 with V the roots of the cubic (22) (and s = 0),
  * computed in derive(). */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_poly.h>
@@ -339,6 +340,36 @@ static const char *state_name(const void *p, size_t i)
   return i < NSTATE ? nm[i] : NULL;
 }
 
+/* Steady motion for linear_stability: the nominal spin, every state zero.
+ * The attitude angles theta1, theta2 are cyclic (the equations hold only
+ * their rates and w): two zero roots, the direction of H. The other six
+ * are s = i V sigma0 and conjugates, V the roots of the cubic (22) (V
+ * derived). No damping: all on the imaginary axis, a marginal verdict by
+ * construction. Shares: the particle's weighted by its inertia mu r3^2
+ * against I. */
+static int steady(const void *vp, void *ws, coning_steady *s, coning_err *err)
+{
+  const P *p = vp;
+  (void)ws, (void)err;
+  const double wr = fabs(p->sigma0), wc = p->c / p->I;
+  const int kind[NSTATE] = {CONING_COORD_NUTATION, CONING_COORD_NUTATION,
+                            CONING_COORD_FLEX,     CONING_COORD_FLEX,
+                            CONING_COORD_NUTATION, CONING_COORD_NUTATION,
+                            CONING_COORD_FLEX,     CONING_COORD_FLEX};
+  for (size_t i = 0; i < NSTATE; i++) {
+    const size_t k =
+        coning_steady_keep(s, i, kind[i], i < 4 ? 1.0 : wr, (int)(i % 4));
+    if (kind[i] == CONING_COORD_FLEX) s->weight[k] = wc;
+  }
+  coning_steady_null(s, "momentum direction (theta1)")[TH1] = 1.0;
+  coning_steady_null(s, "momentum direction (theta2)")[TH2] = 1.0;
+  s->nutation = fabs(p->V[1]) * wr;
+  snprintf(s->note, sizeof s->note,
+           "inertial attitude angles (Eqs. 15-18), perturbations of the "
+           "nominal spin");
+  return CONING_OK;
+}
+
 const coning_model coning_model_flex_appendage_simplified = {
     .name = "flex_appendage_simplified",
     .cite = "002 Eqs. (15)-(22)",
@@ -358,6 +389,7 @@ const coning_model coning_model_flex_appendage_simplified = {
     .jac = jac,
     .output = output,
     .state_name = state_name,
+    .steady = steady,
     .cone_output = O_CONE,
     .phase_output = O_TH1,
     .plot_outputs = plot_outputs,

@@ -1125,6 +1125,7 @@ const coning_model coning_model_flexible_dualspin = {
     .state_name = state_name,
     .next_event = next_event,
     .apply_event = apply_event,
+    .steady = coning_flex_steady,
     .cone_output = O_CONE,
     .phase_output = O_TH1,
     .plot_outputs = plot_outputs,

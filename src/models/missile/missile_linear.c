@@ -27,6 +27,7 @@
 #define CI _Complex_I
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
@@ -204,6 +205,35 @@ static void output(double t, const double y[], const void *vp, void *ws,
   coning_missile_epicycle(p, 1, t, &out[6], &out[5]);
 }
 
+/* Steady motion for linear_stability: straight flight, xi = 0 (the state
+ * is the perturbation). The lateral displacement Y is cyclic (Y' = u
+ * Gamma, nothing depends on Y) and dropped; the moments depend on Phi -
+ * Gamma only, so a common tilt of axis and flight path, (Phi, Gamma) +=
+ * (d, d), is a steady motion too: two zero roots (beta and alpha
+ * components). The other four are the exact roots s_+-, s_+-* of the
+ * linear system (derive()'s s_re, s_im: the coning modes of Eq. 48). */
+static int steady(const void *vp, void *ws, coning_steady *s, coning_err *err)
+{
+  const coning_missile_params *p = vp;
+  (void)ws, (void)err;
+  const double wref = fmax(fmax(fabs(p->s_im[0]), fabs(p->s_im[1])), 1e-3);
+  coning_steady_keep(s, CONING_MSL_PHI_B, CONING_COORD_NUTATION, 1.0, 0);
+  coning_steady_keep(s, CONING_MSL_PHI_A, CONING_COORD_NUTATION, 1.0, 1);
+  coning_steady_keep(s, CONING_MSL_DPHI_B, CONING_COORD_NUTATION, wref, 0);
+  coning_steady_keep(s, CONING_MSL_DPHI_A, CONING_COORD_NUTATION, wref, 1);
+  coning_steady_keep(s, CONING_MSL_GAM_B, CONING_COORD_PATH, 1.0, 2);
+  coning_steady_keep(s, CONING_MSL_GAM_A, CONING_COORD_PATH, 1.0, 3);
+  double *b = coning_steady_null(s, "axis and path tilted together (beta)");
+  b[0] = b[4] = 1.0;
+  double *a = coning_steady_null(s, "axis and path tilted together (alpha)");
+  a[1] = a[5] = 1.0;
+  snprintf(s->note, sizeof s->note,
+           "non-rolling aeroballistic frame, perturbations of straight "
+           "flight at p = %g rad/s; lateral displacement Y dropped (cyclic)",
+           p->p);
+  return CONING_OK;
+}
+
 static const char *state_name(const void *p, size_t i)
 {
   static const char *const names[] = {
@@ -234,6 +264,7 @@ const coning_model coning_model_missile_linear = {
     .state_name = state_name,
     .next_event = NULL,
     .apply_event = NULL,
+    .steady = steady,
     .cone_output = 2,
     .phase_output = 1,
     .plot_outputs = plot_outputs,

@@ -12,6 +12,7 @@
  * Initial rates default to a quasi-steady pure mode (fast or slow). */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 #include "coning/coning_sc.h"
@@ -178,6 +179,83 @@ static const char *state_name(const void *p, size_t i)
   return i < CONING_SC_NEULER ? n[i] : NULL;
 }
 
+/* ---- steady motion (linear_stability) --------------------------------------
+ * Spin about X (theta = 0) is steady -- the moments vanish there -- but the
+ * Euler angles are singular on X. The chart: the body axis xi's inertial
+ * components x = (xi_Y, xi_Z, xi_Y', xi_Z', p), xi_X = (1 - xi_Y^2 -
+ * xi_Z^2)^1/2, in which Eqs. (8)-(12) read (vector form: omega = p xi + xi
+ * x xi', h = I_x p xi + I xi x xi', h' = M; p' = M.xi/I_x = 0)
+ *   xi'' = -|xi'|^2 xi + mu p xi x xi' - xi x M/I,
+ *   M/I = kappa [sin(th) zeta + sigma sin(th) eta]
+ *       = kappa [(X - (X.xi) xi) + sigma X x xi]
+ * (X = cos th xi + sin th zeta and eta = zeta x xi give sin th zeta and
+ * sin th eta as smooth vectors). Linearised at xi = X, z = xi_Y + i xi_Z
+ * obeys z'' = i mu p z' + kappa (sigma + i) z: the exact small-angle
+ * modes of derive() (coning_sc_modes_exact). tests/coning_sc_moments_test.c
+ * checks the chart against rhs() at a non-singular state. Zero root: p
+ * (conserved, M_xi = 0). */
+static int chart_rhs(double t, const double x[], double f[], const void *vp,
+                     void *ws)
+{
+  const P *p = vp;
+  (void)t, (void)ws;
+  const double yy = x[0], zz = x[1], s2 = yy * yy + zz * zz;
+  if (!(s2 < 1.0)) return GSL_EBADFUNC;
+  const double xx = sqrt(1.0 - s2);
+  const double xi[3] = {xx, yy, zz};
+  const double d[3] = {-(yy * x[2] + zz * x[3]) / xx, x[2], x[3]};
+  const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const double mp = p->mu * x[4], k = p->kappa, sg = p->sigma;
+  /* xi x xi', xi x X = (0, xi_Z, -xi_Y), X - (X.xi) xi */
+  const double c[3] = {xi[1] * d[2] - xi[2] * d[1], xi[2] * d[0] - xi[0] * d[2],
+                       xi[0] * d[1] - xi[1] * d[0]};
+  const double xX[3] = {0.0, xi[2], -xi[1]};
+  const double pr[3] = {1.0 - xx * xx, -xx * yy, -xx * zz};
+  for (int i = 1; i < 3; i++)
+    f[i + 1] = -d2 * xi[i] + mp * c[i] - k * (xX[i] + sg * pr[i]);
+  f[0] = x[2], f[1] = x[3], f[4] = 0.0;
+  for (int i = 0; i < 5; i++)
+    if (!isfinite(f[i])) return GSL_EBADFUNC;
+  return GSL_SUCCESS;
+}
+
+static const char *chart_name(const void *vp, size_t i)
+{
+  static const char *const n[] = {"xi_Y", "xi_Z", "xi_Y_dot", "xi_Z_dot", "p"};
+  (void)vp;
+  return i < 5 ? n[i] : NULL;
+}
+
+static int steady(const void *vp, void *ws, coning_steady *s, coning_err *err)
+{
+  const P *p = vp;
+  (void)ws, (void)err;
+  /* the model's state on the steady spin, for the record: theta = 0 */
+  s->y[CONING_SC_P] = p->p0;
+  s->y[CONING_SC_DPSI] = p->mu_p;
+  s->f = chart_rhs;
+  s->name = chart_name;
+  const double wref =
+      fmax(fmax(fabs(p->exact.psidot1), fabs(p->exact.psidot2)), 1e-6);
+  const int kinds[5] = {CONING_COORD_NUTATION, CONING_COORD_NUTATION,
+                        CONING_COORD_NUTATION, CONING_COORD_NUTATION,
+                        CONING_COORD_SPIN};
+  const double sc[5] = {1.0, 1.0, wref, wref, fabs(p->p0)};
+  const int grp[5] = {0, 1, 0, 1, -1};
+  for (size_t i = 0; i < 5; i++) {
+    s->idx[i] = i, s->kind[i] = kinds[i], s->scale[i] = sc[i];
+    s->group[i] = grp[i], s->x[i] = 0.0;
+  }
+  s->n = 5;
+  s->x[4] = p->p0;
+  coning_steady_cons(s, "roll rate p (M_xi = 0)")[4] = 1.0;
+  s->nutation = fabs(p->exact.psidot1);
+  snprintf(s->note, sizeof s->note,
+           "inertial axis components (xi_Y, xi_Z): the Euler angles are "
+           "singular on the steady spin about X; phi, psi dropped");
+  return CONING_OK;
+}
+
 const coning_model coning_model_coning_moments = {
     .name = "coning_moments",
     .cite = "003 Eqs. (9)-(21)",
@@ -199,6 +277,7 @@ const coning_model coning_model_coning_moments = {
     .state_name = state_name,
     .next_event = NULL,
     .apply_event = NULL,
+    .steady = steady,
     .cone_output = O_THETA,
     .phase_output = O_AY,
     .plot_outputs = plot_outputs,

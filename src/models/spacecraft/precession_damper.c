@@ -22,6 +22,9 @@
  * energy sink gives an exponential rate (derived in docs). */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 #include "coning/coning_sc.h"
@@ -343,6 +346,99 @@ static void output(double t, const double y[], const void *vp, void *ws,
   out[O_DP] = v[0] - p->p0;
 }
 
+/* ---- steady motion (linear_stability) --------------------------------------
+ * Passive damper at rest in the body (alphadot = 0) at its initial angle,
+ * the body spinning about the principal axis of the whole (body + damper,
+ * A's 3 x 3 block) nearest its symmetry axis -- tilted by the damper's
+ * product of inertia (derived `tilt`) -- with roll rate p0: then H x omega
+ * = 0 and dT/dalpha = m_r (omega x r).(omega x r') = 0 (omega, r and the
+ * symmetry axis are coplanar). Kept: H_b, alpha, p_alpha (W only
+ * accumulates: cyclic). Zero roots: |H| (conserved) and the symmetry, the
+ * damper and H_b turned together about the symmetry axis (right direction
+ * (x x H, 1, 0)). Natural sizes: H_b by |H| (a radian of cone), the damper
+ * angle by a radian; shares weighted by kinetic energy. Energy sink: the model's lambda_dragged (docs, seed 003
+ * Eq. 22 in the dragged regime; references.md R11.3), at the body-frame
+ * nutation lambda = (mu - 1) p; mode splitting with the damper's
+ * generalised mass j = m_r R^2, no spring, zeta omega_d = c/(2 j) and
+ * Omega_c^2 = m_r h^2 (mu p)^2 / I (R6: forcing m R h H/I_t per unit
+ * transverse rate). The driven rotor turns relative to the body: its
+ * steady motion is periodic in body axes and is not given. */
+static int steady(const void *vp, void *ws, coning_steady *s, coning_err *err)
+{
+  const P *p = vp;
+  (void)ws;
+  if (p->drive != CONING_SC_DAMPER_PASSIVE)
+    return coning_errk(err, CONING_EINPUT, "parameters.drive",
+                       "linear_stability needs a passive damper (a driven "
+                       "rotor turns relative to the body: no steady motion "
+                       "in body axes)");
+  const double a0 = p->Phi0 - M_PI / 2;
+  double A[16], J[9], ev[3], V[9];
+  inertia(p, a0, A);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      J[3 * i + j] = A[4 * i + j];
+  {
+    double Jc[9];
+    memcpy(Jc, J, sizeof Jc);
+    gsl_matrix_view Jm = gsl_matrix_view_array(Jc, 3, 3);
+    gsl_vector_view L = gsl_vector_view_array(ev, 3);
+    gsl_matrix_view Vm = gsl_matrix_view_array(V, 3, 3);
+    gsl_eigen_symmv_workspace *w = gsl_eigen_symmv_alloc(3);
+    if (!w) return coning_errf(err, CONING_ENOMEM, "out of memory");
+    const int st = gsl_eigen_symmv(&Jm.matrix, &L.vector, &Vm.matrix, w);
+    gsl_eigen_symmv_free(w);
+    if (st)
+      return coning_errf(err, CONING_ENUMERIC,
+                         "precession_damper: principal axes failed");
+  }
+  int b = 0;
+  for (int k = 1; k < 3; k++)
+    if (fabs(V[k]) > fabs(V[b])) b = k;
+  const double om[3] = {p->p0, p->p0 * V[3 + b] / V[b],
+                        p->p0 * V[6 + b] / V[b]};
+  double *y = s->y;
+  for (int i = 0; i < 3; i++)
+    y[CONING_SC_HX + i] =
+        J[3 * i] * om[0] + J[3 * i + 1] * om[1] + J[3 * i + 2] * om[2];
+  y[CONING_SC_ALPHA] = a0;
+  y[CONING_SC_PALPHA] = A[12] * om[0] + A[13] * om[1] + A[14] * om[2];
+  y[CONING_SC_WORK] = 0.0;
+  const double *H = y + CONING_SC_HX;
+  const double Hm = sqrt(H[0] * H[0] + H[1] * H[1] + H[2] * H[2]);
+  const double lam = (p->mu - 1.0) * p->p0, j = p->m_r * p->R * p->R;
+  coning_steady_keep(s, CONING_SC_HX, CONING_COORD_SPIN, Hm, -1);
+  coning_steady_keep(s, CONING_SC_HY, CONING_COORD_NUTATION, Hm, -1);
+  coning_steady_keep(s, CONING_SC_HZ, CONING_COORD_NUTATION, Hm, -1);
+  /* the damper's share by energy: a unit cone of nutation has H^2/(2 I),
+   * a unit swing of the damper j lambda^2 / 2 */
+  const double wa = j * lam * lam * p->It / (Hm * Hm);
+  const size_t ia =
+      coning_steady_keep(s, CONING_SC_ALPHA, CONING_COORD_DAMPER, 1.0, 0);
+  const size_t ip = coning_steady_keep(s, CONING_SC_PALPHA, CONING_COORD_DAMPER,
+                                       j * fabs(lam), 0);
+  s->weight[ia] = s->weight[ip] = wa;
+  double *g = coning_steady_cons(s, "|H|^2");
+  for (int i = 0; i < 3; i++)
+    g[i] = 2.0 * H[i];
+  double *r = coning_steady_null(s, "damper and H turned about the axis");
+  r[1] = -H[2], r[2] = H[1], r[3] = 1.0;
+  s->nutation = fabs(lam);
+  if (isfinite(p->lambda_dragged) && lam != 0) {
+    coning_sink *k = coning_steady_sink(s, "precession damper");
+    k->lambda = lam;
+    k->sigma = -p->lambda_dragged;
+    k->D = k->sigma * lam * p->It * p->It / (p->Ix * fabs(p->p0));
+    const double mp = p->mu * p->p0, zw = p->c / (2.0 * j);
+    k->r = (p->m_r * p->h * p->h * mp * mp / p->It) / (lam * lam + zw * zw);
+  }
+  snprintf(s->note, sizeof s->note,
+           "body frame, damper at rest at alpha = %g rad; spin axis tilted "
+           "%.3g rad by the damper's product of inertia",
+           a0, atan2(hypot(om[1], om[2]), om[0]));
+  return CONING_OK;
+}
+
 static const char *state_name(const void *p, size_t i)
 {
   static const char *const n[] = {"H_x", "H_y", "H_z", "alpha", "p_alpha", "W"};
@@ -369,6 +465,7 @@ const coning_model coning_model_precession_damper = {
     .jac = NULL,
     .output = output,
     .state_name = state_name,
+    .steady = steady,
     .next_event = NULL,
     .apply_event = NULL,
     .cone_output = O_THETA,
