@@ -367,9 +367,7 @@ static int write_modes(coning_outdir *o, const coning_flex_params *p,
              coning_flex_coord_name(p, (size_t)m[i].coord, cn, sizeof cn));
     rc = coning_csv_row_text(csv, row, lab, err);
   }
-  if (!rc) return coning_csv_commit(csv, err);
-  coning_csv_discard(csv);
-  return rc;
+  return coning_csv_end(csv, rc, err);
 }
 
 static void summary_modes(coning_summary *s, const coning_flex_params *p,
@@ -479,10 +477,7 @@ static int table3(coning_job *job, const coning_flex_params *p,
     }
   }
   if (csv) {
-    if (!rc)
-      rc = coning_csv_commit(csv, err);
-    else
-      coning_csv_discard(csv);
+    rc = coning_csv_end(csv, rc, err);
   }
   free(f);
   free(m);
@@ -711,16 +706,13 @@ static int stab_check(const coning_case *c, coning_err *err)
   const coning_param *par = coning_param_find(
       c->model->params, c->model->nparams, CONING_SEC_PARAM, st->sweep_param);
   if (!par || par->type != CONING_REAL)
-    return coning_errf(
-        err, CONING_EINPUT,
-        "%s: run: sweep_param: \"%s\" is not a real parameter of "
-        "model %s",
-        coning_deck_file(c->deck), st->sweep_param, c->model->name);
+    return coning_errk(err, CONING_EINPUT, "run.sweep_param",
+                       "\"%s\" is not a real parameter of model %s",
+                       st->sweep_param, c->model->name);
   if (!st->sweep_from[0] || !st->sweep_to[0])
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: run: sweep_from and sweep_to are required with "
-                       "sweep_param (values with unit, e.g. \"0.14 rad/s\")",
-                       coning_deck_file(c->deck));
+    return coning_errk(err, CONING_EINPUT, "run.sweep_param",
+                       "sweep_from and sweep_to are required with "
+                       "sweep_param (values with unit, e.g. \"0.14 rad/s\")");
   return CONING_OK;
 }
 

@@ -836,7 +836,7 @@ int coning_linstab_eval(coning_linstab *w, const void *p,
 {
   const coning_model *m = w->m;
   *res = NULL;
-  const size_t dim = m->dim(p);
+  const size_t dim = coning_model_dim(m, p);
   int rc = grow(w, dim, err);
   if (rc) return rc;
   coning_steady *s = &w->st;
