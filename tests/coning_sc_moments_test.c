@@ -11,7 +11,8 @@
  *     attitude, body-frame Euler equations): same theta, psi, phi, p;
  *     and the same under a constant body-axis torque (roll torque
  *     included), resolved into M_xi, M_eta, M_zeta;
- * (f) error paths. */
+ * (f) error paths;
+ * (g) the steady hook's chart (linear_stability) against the Euler form. */
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
@@ -281,6 +282,52 @@ static void test_vector_form(void)
   printf("vector form vs Euler angles: max difference %.3g rad\n", maxd);
 }
 
+/* (g) the chart of the steady hook (linear_stability; the body axis's
+ * inertial components, non-singular on the spin about X) against rhs() at
+ * a state where the Euler angles are regular: the axis acceleration from
+ * theta'', psi'' by differentiating xi = (cos th, sin th sin psi, -sin th
+ * cos psi) twice. Same physics in two charts: equal to rounding (1e-12 of
+ * the largest term). */
+static void test_chart(void)
+{
+  MP p;
+  coning_err err;
+  example(&p, CONING_SC_MODE_CUSTOM, 20.0 * DEG);
+  p.sigma = -3.7;
+  CHECK_OK(coning_model_derive(&coning_model_coning_moments, &p, &err), &err);
+  double yb[8], x[8], sc[8], wt[8], nul[12 * 8], cons[12 * 8];
+  size_t idx[8];
+  int kind[8], grp[8];
+  coning_steady st;
+  memset(&st, 0, sizeof st);
+  st.dim = CONING_SC_NEULER, st.y = yb, st.x = x, st.idx = idx, st.scale = sc;
+  st.weight = wt, st.kind = kind, st.group = grp, st.null = nul, st.cons = cons;
+  memset(yb, 0, sizeof yb);
+  CHECK_OK(coning_model_coning_moments.steady(&p, NULL, &st, &err), &err);
+  CHECK(st.f != NULL && st.n == 5, "chart of 5 coordinates");
+  const double th = 0.37, td = 0.21, ps = 1.1, pd = 2.385, pr = p.p0;
+  const double y[6] = {th, td, ps, pd, 0.4, pr};
+  double f[6];
+  CHECK_OK(coning_model_coning_moments.rhs(0, y, f, &p, NULL), &err);
+  const double tdd = f[CONING_SC_DTHETA], pdd = f[CONING_SC_DPSI];
+  const double s = sin(th), c = cos(th), sp = sin(ps), cp = cos(ps);
+  const double a = -s * td * td + c * tdd; /* (sin th)'' */
+  const double xY = s * sp, xZ = -s * cp;
+  const double dY = c * td * sp + s * pd * cp, dZ = -c * td * cp + s * pd * sp;
+  const double aY = a * sp + 2 * c * td * pd * cp + s * (pdd * cp - pd * pd * sp);
+  const double aZ =
+      -(a * cp - 2 * c * td * pd * sp - s * (pdd * sp + pd * pd * cp));
+  const double xc[5] = {xY, xZ, dY, dZ, pr};
+  double g[5];
+  CHECK_OK(st.f(0, xc, g, &p, NULL), &err);
+  const double big = fmax(fabs(aY), fabs(aZ));
+  CHECK(fabs(g[0] - dY) + fabs(g[1] - dZ) <= 1e-14, "chart rates");
+  CHECK(fabs(g[2] - aY) <= 1e-12 * big && fabs(g[3] - aZ) <= 1e-12 * big,
+        "chart acceleration (%.15g, %.15g) vs Euler (%.15g, %.15g)", g[2],
+        g[3], aY, aZ);
+  CHECK(g[4] == 0.0, "p' = %g", g[4]);
+}
+
 /* quaternion (scalar first) of a rotation by angle a about unit axis k */
 static void qaxis(int k, double a, double q[4])
 {
@@ -542,6 +589,7 @@ int main(void)
   test_nonlinear_modes();
   test_large_angle_mode();
   test_vector_form();
+  test_chart();
   test_gyrostat();
   test_gyrostat_forced();
   test_errors();
