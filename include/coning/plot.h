@@ -31,8 +31,8 @@ enum {
   CONING_LEGEND_BOTTOM_LEFT
 };
 
-/* A map drawn under a panel's series: nx x ny cells (z[iy * nx + ix], NAN
- * blank) whose centres run evenly from (x0, y0) to (x1, y1) -- in log10
+/* A map drawn under a panel's series: nx x ny cells (z[iy * nx + ix]; NAN
+ * light grey) whose centres run evenly from (x0, y0) to (x1, y1) -- in log10
  * when the panel's axis is log -- coloured on a diverging scale (blue
  * below zero, white at zero, red above; |z| clipped at zmax), with a
  * colour bar labelled zlabel on the right. */

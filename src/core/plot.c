@@ -81,7 +81,8 @@ int coning_plot_guarded(void (*draw)(void *), void *ctx, coning_err *err)
 static const int palette[][3] = {
     {255, 255, 255}, {0, 0, 0},       {31, 119, 180},  {214, 39, 40},
     {44, 160, 44},   {255, 127, 14},  {148, 103, 189}, {140, 86, 75},
-    {227, 119, 194}, {127, 127, 127}, {188, 189, 34}};
+    {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {205, 205, 205}};
+enum { GREY_LIGHT = 11 }; /* map cells without a value */
 
 static double tr(double v, int log)
 {
@@ -173,24 +174,32 @@ static void draw_image(const coning_image *im, int logx, int logy, double c0,
   const double ay0 = tr(im->y0, logy), ay1 = tr(im->y1, logy);
   const double hx = im->nx > 1 ? 0.5 * (ax1 - ax0) / (double)(im->nx - 1) : 0.5;
   const double hy = im->ny > 1 ? 0.5 * (ay1 - ay0) / (double)(im->ny - 1) : 0.5;
+  /* cells without a value (NAN) show the light grey beneath */
+  {
+    PLFLT bx[4] = {ax0 - hx, ax1 + hx, ax1 + hx, ax0 - hx};
+    PLFLT by[4] = {ay0 - hy, ay0 - hy, ay1 + hy, ay1 + hy};
+    plcol0(GREY_LIGHT);
+    plfill(4, bx, by);
+  }
   plimagefr((PLFLT_MATRIX)zz, (PLINT)im->nx, (PLINT)im->ny, ax0 - hx, ax1 + hx,
             ay0 - hy, ay1 + hy, -zmax, zmax, -zmax, zmax, NULL, NULL);
   plFree2dGrid(zz, (PLINT)im->nx, (PLINT)im->ny);
-  /* colour bar: a 1 x 101 strip from -zmax to zmax */
+  /* colour bar: a 2 x 101 strip from -zmax to zmax (PLplot draws an
+   * image of one column as nothing) */
   PLFLT **bar = NULL;
-  plAlloc2dGrid(&bar, 1, 101);
+  plAlloc2dGrid(&bar, 2, 101);
   if (!bar) return;
   for (int k = 0; k < 101; k++)
-    bar[0][k] = -zmax + 2.0 * zmax * k / 100.0;
+    bar[0][k] = bar[1][k] = -zmax + 2.0 * zmax * k / 100.0;
   PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
   plgvpd(&vx0, &vx1, &vy0, &vy1);
   plgvpw(&wx0, &wx1, &wy0, &wy1);
   (void)grid, (void)r0, (void)ch;
   plvpor(c0 + 0.875 * cw, c0 + 0.895 * cw, vy0, vy1);
   plwind(0, 1, -zmax, zmax);
-  plimagefr((PLFLT_MATRIX)bar, 1, 101, 0, 1, -zmax, zmax, -zmax, zmax, -zmax,
+  plimagefr((PLFLT_MATRIX)bar, 2, 101, 0, 1, -zmax, zmax, -zmax, zmax, -zmax,
             zmax, NULL, NULL);
-  plFree2dGrid(bar, 1, 101);
+  plFree2dGrid(bar, 2, 101);
   plcol0(1);
   plschr(0, 0.8 * cs);
   plbox("bc", 0, 0, "bcmstv", 0, 0);

@@ -584,9 +584,7 @@ static int scan(coning_job *job, const ls_settings *ss,
     goto out;
   }
   size_t nfail = 0;
-  const double t0 = coning_clock();
   if ((rc = run_study(job, &st, n, "scan", ss->threads, &nfail, err))) goto out;
-  const double wall = coning_clock() - t0;
   for (size_t k = 0; k < n; k++)
     vals[k] = axis_value(&ax, k);
   if (nfail == n) {
@@ -601,7 +599,6 @@ static int scan(coning_job *job, const ls_settings *ss,
   coning_summary_result(s, "scan_failed", (double)nfail, "1",
                         "cases without a steady motion or whose derive "
                         "failed (scan.csv says why)");
-  coning_summary_result(s, "scan_wall", wall, "s", NULL);
   coning_summary_result_array(s, "scan_values", vals, n, ax.ref.par->unit);
   coning_summary_result_array(s, "scan_max_re", st.max_re, n, "1/s");
   coning_summary_result_array(s, "scan_nutation_re", st.nut_re, n, "1/s");
@@ -818,7 +815,9 @@ static int map(coning_job *job, const ls_settings *ss,
   coning_summary_result(s, "map_stable", (double)nst, "1", "stable cells");
   coning_summary_result(s, "map_unstable", (double)nun, "1", NULL);
   coning_summary_result(s, "map_marginal", (double)nmar, "1", NULL);
-  coning_summary_result(s, "map_wall", wall, "s", "wall time of the map");
+  /* named as the golden record's timing keys (golden.py: *_map_time) */
+  coning_summary_result(s, "stability_map_time", wall, "s",
+                        "wall time of the map");
   if (!job->out) goto out;
   {
     static const char *const names[] = {"x",           "y",
@@ -885,14 +884,18 @@ static int map(coning_job *job, const ls_settings *ss,
                                  "unstable"};
     coning_figure fig;
     memset(&fig, 0, sizeof fig);
-    char title[256], pt[256];
+    char title[256], pt[256], zl[96];
     fig.title =
-        coning_plot_title(c->model->name, "stability map",
+        coning_plot_title(c->model->name, "stability map (largest Re of the "
+                                          "non-zero roots)",
                           coning_deck_file(c->deck), title, sizeof title);
     snprintf(pt, sizeof pt,
-             "largest real part of the non-zero roots (ref = %.3g 1/s); "
-             "%zu stable, %zu unstable, %zu marginal of %zu",
-             ref, nst, nun, nmar, n);
+             "%zu stable, %zu unstable, %zu marginal (white), %zu without "
+             "a result (grey)",
+             nst, nun, nmar, nfail);
+    snprintf(zl, sizeof zl, "asinh(max Re / %.3g 1/s): blue stable, red "
+                            "unstable", ref);
+    im.zlabel = zl;
     fig.npanels = 1;
     fig.panel[0] = (coning_panel){.title = pt,
                                   .xlabel = ax[0].ref.label,

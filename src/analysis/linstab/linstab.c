@@ -605,6 +605,10 @@ static int roots(coning_linstab *w, const double *M, double T, coning_err *err)
     else
       snprintf(md->label, sizeof md->label, "%s (%s)",
                coning_linstab_kind_name(md->kind), cn);
+    /* a multiplier zero to rounding: a reset that forgets (a held sample
+     * overwritten at the hold), ln|mu| only the rounding's */
+    if (floquet && hypot(md->mu_re, md->mu_im) <= 1e-12)
+      snprintf(md->label, sizeof md->label, "reset (mu = 0, %s)", cn);
   }
   qsort(w->modes, r->nmodes, sizeof *w->modes, cmp_mode);
   const double vtol = w->o.verdict_tol * rad;
