@@ -59,9 +59,9 @@ static void report(const char *what, double *t, int n, double target)
   qsort(t, (size_t)n, sizeof *t, cmpd);
   printf("linstab_bench: %-44s min %.4g  median %.4g  max %.4g s%s\n", what,
          t[0], t[n / 2], t[n - 1],
-         target > 0 ? (t[n / 2] < target ? "  (target met)"
-                                         : "  (target MISSED)")
-                    : "");
+         target > 0
+             ? (t[n / 2] < target ? "  (target met)" : "  (target MISSED)")
+             : "");
 }
 
 static int open_case(const char *text, coning_units *u, coning_deck **d,
@@ -101,8 +101,8 @@ int main(int argc, char **argv)
     t[k] = now() - t0;
   }
   char what[160];
-  snprintf(what, sizeof what,
-           "jac+eig, %s, n = %zu (%zu rhs)", c.model->name, r->n, r->nrhs);
+  snprintf(what, sizeof what, "jac+eig, %s, n = %zu (%zu rhs)", c.model->name,
+           r->n, r->nrhs);
   report(what, t, reps * inner, 10e-3);
   coning_linstab_free(w);
   coning_case_release(&c);
@@ -128,8 +128,7 @@ int main(int argc, char **argv)
       t[k] = now() - t0;
       coning_summary_free(s);
     }
-    snprintf(what, sizeof what, "200 x 200 map, AE-C rigid + ring, %d thr",
-             nt);
+    snprintf(what, sizeof what, "200 x 200 map, AE-C rigid + ring, %d thr", nt);
     report(what, t, reps, nt == 2 ? 2.0 : 0.0);
   }
   coning_case_release(&c);

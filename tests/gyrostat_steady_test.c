@@ -86,10 +86,10 @@ static void test_steady(void)
     CHECK(r->residual < 1e-12, "residual %g", r->residual);
   }
   tcase_close(&t);
-  CHECK(tcase_open(&t, "model: gyrostat\nparameters: {J11: 3, J22: 3, J33: 4, "
-                       "rotor_axes: [0, 0, 1], rotor_C: [0.4], rotor_torque: "
-                       "[0.01]}\ninitial: {w: [0, 0, 1], rotor_spin: [10]}\n") ==
-            0,
+  CHECK(tcase_open(&t,
+                   "model: gyrostat\nparameters: {J11: 3, J22: 3, J33: 4, "
+                   "rotor_axes: [0, 0, 1], rotor_C: [0.4], rotor_torque: "
+                   "[0.01]}\ninitial: {w: [0, 0, 1], rotor_spin: [10]}\n") == 0,
         "deck: %s", t.err.msg);
   CHECK(coning_linstab_eval(w, t.c.p, &r, &t.err) == CONING_EINPUT &&
             !strcmp(t.err.key, "parameters.rotor_torque"),

@@ -37,27 +37,27 @@ static coning_summary *run_case(tcase *t)
 
 static double res_num(coning_summary *s, const char *name)
 {
-  const cJSON *r = cJSON_GetObjectItemCaseSensitive(coning_summary_results(s),
-                                                    name);
-  const cJSON *v = cJSON_IsObject(r) ? cJSON_GetObjectItemCaseSensitive(r, "value")
-                                     : r;
+  const cJSON *r =
+      cJSON_GetObjectItemCaseSensitive(coning_summary_results(s), name);
+  const cJSON *v =
+      cJSON_IsObject(r) ? cJSON_GetObjectItemCaseSensitive(r, "value") : r;
   return cJSON_IsNumber(v) ? v->valuedouble : NAN;
 }
 
 static const char *res_text(coning_summary *s, const char *name)
 {
-  const cJSON *r = cJSON_GetObjectItemCaseSensitive(coning_summary_results(s),
-                                                    name);
-  const cJSON *v = cJSON_IsObject(r) ? cJSON_GetObjectItemCaseSensitive(r, "text")
-                                     : r;
+  const cJSON *r =
+      cJSON_GetObjectItemCaseSensitive(coning_summary_results(s), name);
+  const cJSON *v =
+      cJSON_IsObject(r) ? cJSON_GetObjectItemCaseSensitive(r, "text") : r;
   return cJSON_IsString(v) ? v->valuestring : "";
 }
 
 /* The non-zero roots (re, im >= 0) of the summary's modes. */
 static size_t res_roots(coning_summary *s, double *re, double *im, size_t cap)
 {
-  const cJSON *m = cJSON_GetObjectItemCaseSensitive(coning_summary_results(s),
-                                                    "modes");
+  const cJSON *m =
+      cJSON_GetObjectItemCaseSensitive(coning_summary_results(s), "modes");
   size_t n = 0;
   const cJSON *it;
   cJSON_ArrayForEach(it, m)
@@ -85,7 +85,7 @@ static double nearest(const double *re, const double *im, size_t n, double r0,
   "model: aec_bearing\n"                                                       \
   "parameters: {m: 751.97, m_rotor: 13.32, b: 0.442, b_rotor: 0.096,\n"        \
   "  I11: 117.12, I22: 118.88, I33: 136.63, A: 1.8, C: 3.59, beta: 1.75,\n"    \
-  "  gamma: 0.32, sigma0: 37.7, c: 20, rho_bar: 0.04, %s}\n"                    \
+  "  gamma: 0.32, sigma0: 37.7, c: 20, rho_bar: 0.04, %s}\n"                   \
   "analysis: linear_stability\n"
 
 /* AE-C (seed 000). Rigid: the nutation root against the model's own
@@ -127,7 +127,8 @@ static void test_aec(void)
     CHECK_REL(res_num(s, "nutation_re"), cre, 1e-9);
     CHECK_REL(res_num(s, "nutation_freq"), cim, 1e-9);
     const double lam = h / sqrt(I1 * I2);
-    const double D = 0.5 * g * be * be * lam * lam / (be * be * lam * lam + g * g);
+    const double D =
+        0.5 * g * be * be * lam * lam / (be * be * lam * lam + g * g);
     CHECK_REL(res_num(s, "sink_sigma"), D * h / (lam * I1 * I2), 1e-12);
     CHECK_REL(1.0 / res_num(s, "sink_sigma") / 60.0, 12.604, 1e-4);
     CHECK(!strcmp(res_text(s, "sink_flag"), "reliable"), "flag %s",
@@ -247,6 +248,37 @@ static void test_seed003(void)
     coning_summary_free(s);
   }
   tcase_close(&t);
+  /* the Magnus boundary: a scan of C_npa bisected on the verdict against
+   * the zero of Re s_+ of missile_stability's exact quadratic
+   * (coning_missile_exponents), bisected here: 1e-9 */
+  CHECK(tcase_open(&t, "model: missile_linear\nparameters: {m: 43, I: 1.73, "
+                       "I_x: 0.144, u: 560, p: 1135.03, rho: 1.225, d: 0.155,\n"
+                       "  C_malpha: 3.9, C_Lalpha: 2.3, C_mq: -9.0, C_madot: "
+                       "-3.0, C_npa: 1.0}\nanalysis: linear_stability\n"
+                       "run: {scan: C_npa, scan_from: 0, scan_to: 2, scan_n: "
+                       "9}\n") == 0,
+        "deck: %s", t.err.msg);
+  s = run_case(&t);
+  CHECK(s != NULL, "run: %s", t.err.msg);
+  if (s) {
+    const coning_missile_params *p = t.c.p;
+    const double k = p->Cnpa_s / p->C_npa; /* C_npa* per unit C_npa */
+    double a = 0, b = 2;
+    for (int it = 0; it < 200 && b - a > 1e-15; it++) {
+      const double m = 0.5 * (a + b);
+      double sr[2], si[2];
+      coning_missile_exponents(p, p->p, k * m, NULL, NULL, sr, si);
+      if (fmax(sr[0], sr[1]) > 0)
+        b = m;
+      else
+        a = m;
+    }
+    printf("Magnus boundary: scan %.12g, exact roots %.12g\n",
+           res_num(s, "scan_boundary"), 0.5 * (a + b));
+    CHECK_REL(res_num(s, "scan_boundary"), 0.5 * (a + b), 1e-9);
+    coning_summary_free(s);
+  }
+  tcase_close(&t);
   CHECK(tcase_open(&t, "model: coning_moments\nparameters: {mu: 0.4, p: "
                        "7.853981634, kappa: 0.02, sigma: 10}\n"
                        "analysis: linear_stability\n") == 0,
@@ -304,9 +336,10 @@ static void test_simplified(void)
  * and 1e-4. */
 static void test_major_axis(void)
 {
-  const char *fmt = "model: precession_damper\nparameters: {I_x: %g, I: 100, "
-                    "m: %g, R: 0.4, h: 0.5, c: 0.002}\ninitial: {p: "
-                    "6.283185307179586, theta: 0.01}\nanalysis: linear_stability\n";
+  const char *fmt =
+      "model: precession_damper\nparameters: {I_x: %g, I: 100, "
+      "m: %g, R: 0.4, h: 0.5, c: 0.002}\ninitial: {p: "
+      "6.283185307179586, theta: 0.01}\nanalysis: linear_stability\n";
   for (int ob = 0; ob < 2; ob++) {
     double dev[2];
     const double ms[2] = {0.05, 0.005};
@@ -351,10 +384,10 @@ static void test_major_axis(void)
 static void test_studies(void)
 {
   tcase t;
-  CHECK(tcase_open(&t, WHEEL "analysis: linear_stability\n"
-                             "run: {scan: \"initial.rotor_spin[0]\", scan_from: "
-                             "\"0 rad/s\", scan_to: \"60 rad/s\", scan_n: 13}\n") ==
-            0,
+  CHECK(tcase_open(&t, WHEEL
+                   "analysis: linear_stability\n"
+                   "run: {scan: \"initial.rotor_spin[0]\", scan_from: "
+                   "\"0 rad/s\", scan_to: \"60 rad/s\", scan_n: 13}\n") == 0,
         "deck: %s", t.err.msg);
   coning_summary *s = run_case(&t);
   CHECK(s != NULL, "run: %s", t.err.msg);
@@ -364,11 +397,12 @@ static void test_studies(void)
   }
   tcase_close(&t);
   const size_t nx = 9, ny = 7;
-  CHECK(tcase_open(&t, WHEEL "analysis: linear_stability\n"
-                             "run: {map_x: \"initial.rotor_spin[0]\", map_x_from: "
-                             "-71, map_x_to: 69, map_x_n: 9,\n"
-                             "      map_y: J11, map_y_from: 105, map_y_to: 165, "
-                             "map_y_n: 7}\n") == 0,
+  CHECK(tcase_open(&t,
+                   WHEEL "analysis: linear_stability\n"
+                         "run: {map_x: \"initial.rotor_spin[0]\", map_x_from: "
+                         "-71, map_x_to: 69, map_x_n: 9,\n"
+                         "      map_y: J11, map_y_from: 105, map_y_to: 165, "
+                         "map_y_n: 7}\n") == 0,
         "deck: %s", t.err.msg);
   s = run_case(&t);
   CHECK(s != NULL, "run: %s", t.err.msg);
@@ -383,7 +417,8 @@ static void test_studies(void)
         un += k2 < 0;
       }
     CHECK(res_num(s, "map_cases") == (double)(nx * ny), "cases");
-    CHECK(res_num(s, "map_unstable") == (double)un, "map: %g unstable, Hughes "
+    CHECK(res_num(s, "map_unstable") == (double)un,
+          "map: %g unstable, Hughes "
           "%zu",
           res_num(s, "map_unstable"), un);
     CHECK(res_num(s, "map_failed") == 0, "failed cells");
@@ -436,9 +471,9 @@ static void test_errors(void)
             strstr(t.err.msg, "name its element") != NULL,
         "vector: %s", t.err.msg);
   tcase_close(&t);
-  CHECK(tcase_open(&t, WHEEL "analysis: linear_stability\n"
-                             "run: {scan: J44, scan_from: 0, scan_to: 1}\n") !=
-                0 &&
+  CHECK(tcase_open(&t,
+                   WHEEL "analysis: linear_stability\n"
+                         "run: {scan: J44, scan_from: 0, scan_to: 1}\n") != 0 &&
             strstr(t.err.msg, "not a parameter") != NULL,
         "unknown: %s", t.err.msg);
   tcase_close(&t);

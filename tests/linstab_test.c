@@ -59,8 +59,8 @@ static void test_wheel(void)
             hs[k]);
       CHECK_REL(r->max_re, sqrt(-k2), 1e-12);
     } else {
-      CHECK(r->verdict == CONING_LINSTAB_MARGINAL, "h = %g: verdict %d",
-            hs[k], r->verdict);
+      CHECK(r->verdict == CONING_LINSTAB_MARGINAL, "h = %g: verdict %d", hs[k],
+            r->verdict);
       CHECK(r->nutation >= 0, "h = %g: no nutation root", hs[k]);
       if (r->nutation >= 0)
         CHECK_REL(r->modes[r->nutation].freq, sqrt(k2), 1e-12);
@@ -130,8 +130,7 @@ static void test_numerical(void)
     CHECK(r->jac_err < 1e-8, "difference error estimate %g", r->jac_err);
     /* k2 = (60 - 60 ... ): H = 70, (70 - 60)(70 - 35)/8400 */
     CHECK_REL(r->modes[r->nutation].freq, sqrt(10.0 * 35.0 / 8400.0), 1e-8);
-    CHECK(r->nrhs == 1 + 4 * r->n, "%zu rhs calls for n = %zu", r->nrhs,
-          r->n);
+    CHECK(r->nrhs == 1 + 4 * r->n, "%zu rhs calls for n = %zu", r->nrhs, r->n);
   }
   tcase_close(&t);
   coning_linstab_free(w);

@@ -81,7 +81,7 @@ int coning_plot_guarded(void (*draw)(void *), void *ctx, coning_err *err)
 static const int palette[][3] = {
     {255, 255, 255}, {0, 0, 0},       {31, 119, 180},  {214, 39, 40},
     {44, 160, 44},   {255, 127, 14},  {148, 103, 189}, {140, 86, 75},
-    {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {205, 205, 205}};
+    {227, 119, 194}, {127, 127, 127}, {188, 189, 34},  {205, 205, 205}};
 enum { GREY_LIGHT = 11 }; /* map cells without a value */
 
 static double tr(double v, int log)
@@ -128,6 +128,11 @@ static void panel_limits(const coning_panel *p, double *x0, double *x1,
 static int span_decades(const coning_panel *p, int y)
 {
   double lo = INFINITY, hi = -INFINITY;
+  if (p->image) { /* a map's extent counts as data */
+    const double a = y ? p->image->y0 : p->image->x0;
+    const double b = y ? p->image->y1 : p->image->x1;
+    if (a > 0 && b > 0) lo = fmin(a, b), hi = fmax(a, b);
+  }
   for (size_t s = 0; s < p->nseries; s++)
     for (size_t i = 0; i < p->series[s].n; i++) {
       double v = y ? p->series[s].y[i] : p->series[s].x[i];

@@ -325,8 +325,9 @@ static int write_jacobian(coning_outdir *o, const coning_linstab *w,
 }
 
 /* Roots in the complex plane by kind, with the imaginary axis dashed; a
- * second panel near the axis when the roots spread over more than a factor
- * 20 in decay rate (the slow nutation beside fast damper modes). */
+ * second panel near the axis (out to 5 times the slowest decay or growth)
+ * when the roots spread over more than a factor 20 in real part (the slow
+ * nutation beside fast damper modes). */
 static int plot_roots(coning_job *job, const coning_linstab_result *r,
                       coning_err *err)
 {
@@ -361,12 +362,13 @@ static int plot_roots(coning_job *job, const coning_linstab_result *r,
     }
   }
   if (!(immax > 0)) immax = fmax(hi - lo, 1.0);
-  double pad = 0.08 * (hi - lo);
-  if (!(pad > 0.02 * immax)) pad = 0.1 * immax;
+  /* 8 % of the real parts' span; a tenth of the frequencies when they all
+   * sit on the axis */
+  const double pad = hi - lo > 0 ? 0.08 * (hi - lo) : 0.1 * immax;
   fig.panel[0].xmin = lo - pad, fig.panel[0].xmax = hi + pad;
   fig.panel[0].ymin = -1.12 * immax, fig.panel[0].ymax = 1.12 * immax;
   const int zoom = isfinite(slow) && remax > 20.0 * slow;
-  double xr = 10.0 * slow, fz = 0;
+  double xr = 5.0 * slow, fz = 0;
   if (zoom) {
     for (size_t i = 0; i < nm; i++)
       if (fabs(r->modes[i].re) <= xr) fz = fmax(fz, r->modes[i].freq);
@@ -537,12 +539,13 @@ static int run_study(coning_job *job, study *st, size_t n, const char *label,
   return rc;
 }
 
-/* Bisection between two scan values on "unstable" (a root with Re above
- * the marginal band): the boundary of a damped system (max Re changes sign)
- * and of a conservative one (roots leave the imaginary axis) alike. */
+/* Bisection between two scan values: on the sign of max Re where one side
+ * is stable (a damped system), on "unstable" (a root with Re above the
+ * marginal band) where the other side is marginal (a conservative one:
+ * roots leave the imaginary axis). */
 static int boundary(const coning_case *c, const coning_linstab_opts *o,
                     const void *bound, const axis *ax, double a, int ua,
-                    double b, double *at, coning_err *err)
+                    double b, int damped, double *at, coning_err *err)
 {
   coning_linstab *w = coning_linstab_alloc(c->model, o, err);
   void *q = malloc(c->model->params_size);
@@ -555,7 +558,11 @@ static int boundary(const coning_case *c, const coning_linstab_opts *o,
     const coning_linstab_result *r;
     if ((rc = coning_linstab_at(w, c, bound, q, &ax->ref, &mid, 1, &r, err)))
       break;
-    if ((r->verdict == CONING_LINSTAB_UNSTABLE) == ua)
+    /* damped (a stable side): the sign of max Re, not the marginal band's
+     * edge (1e-9 of the radius away); conservative: the verdict */
+    const int un =
+        damped ? r->max_re > 0 : r->verdict == CONING_LINSTAB_UNSTABLE;
+    if (un == ua)
       a = mid;
     else
       b = mid;
@@ -613,7 +620,10 @@ static int scan(coning_job *job, const ls_settings *ss,
   double bnd = NAN;
   if (kb < n) {
     double at;
-    if ((rc = boundary(c, o, bound, &ax, vals[kb - 1], u0, vals[kb], &at, err)))
+    const int damped = st.verdict[kb - 1] == CONING_LINSTAB_STABLE ||
+                       st.verdict[kb] == CONING_LINSTAB_STABLE;
+    if ((rc = boundary(c, o, bound, &ax, vals[kb - 1], u0, vals[kb], damped,
+                       &at, err)))
       goto out;
     bnd = at;
     coning_summary_result(s, "scan_boundary", at, ax.ref.par->unit,
@@ -886,15 +896,14 @@ static int map(coning_job *job, const ls_settings *ss,
     memset(&fig, 0, sizeof fig);
     char title[256], pt[256], zl[96];
     fig.title =
-        coning_plot_title(c->model->name, "stability map (largest Re of the "
-                                          "non-zero roots)",
+        coning_plot_title(c->model->name, "stability map",
                           coning_deck_file(c->deck), title, sizeof title);
     snprintf(pt, sizeof pt,
-             "%zu stable, %zu unstable, %zu marginal (white), %zu without "
-             "a result (grey)",
+             "%zu stable (blue), %zu unstable (red), %zu marginal (white), "
+             "%zu without a result (grey)",
              nst, nun, nmar, nfail);
-    snprintf(zl, sizeof zl, "asinh(max Re / %.3g 1/s): blue stable, red "
-                            "unstable", ref);
+    snprintf(zl, sizeof zl,
+             "asinh(max Re / %.3g 1/s), max Re of the non-zero roots", ref);
     im.zlabel = zl;
     fig.npanels = 1;
     fig.panel[0] = (coning_panel){.title = pt,
