@@ -116,21 +116,28 @@ static int axis_setup(const coning_case *c, const axis_settings *a,
   memset(ax, 0, sizeof *ax);
   int rc = coning_linstab_ref_find(c->model, a->path, name, &ax->ref, err);
   if (rc) return rc;
+  char key[64];
+  snprintf(key, sizeof key, "run.%s", name);
   if (!a->from[0] || !a->to[0])
-    return coning_errf(err, CONING_EINPUT,
-                       "run: %s_from and %s_to are required with %s (values "
-                       "with units, e.g. \"0.5 rad/s\")",
+    return coning_errk(err, CONING_EINPUT, key,
+                       "%s_from and %s_to are required with %s (values with "
+                       "units, e.g. \"0.5 rad/s\")",
                        name, name, name);
   const char *u = ax->ref.par->unit;
-  if ((rc = coning_units_parse(c->units, a->from, u, &ax->v0, err)))
-    return coning_err_prefix(err, "run: %s_from: ", name);
-  if ((rc = coning_units_parse(c->units, a->to, u, &ax->v1, err)))
-    return coning_err_prefix(err, "run: %s_to: ", name);
-  if (a->log && !(ax->v0 > 0 && ax->v1 > 0))
-    return coning_errf(err, CONING_EINPUT,
-                       "run: %s_scale: log needs positive end points, got %g "
-                       "and %g %s",
-                       name, ax->v0, ax->v1, u);
+  if ((rc = coning_units_parse(c->units, a->from, u, &ax->v0, err))) {
+    snprintf(key, sizeof key, "run.%s_from", name);
+    return coning_errk(err, rc, key, "%s", err->msg);
+  }
+  if ((rc = coning_units_parse(c->units, a->to, u, &ax->v1, err))) {
+    snprintf(key, sizeof key, "run.%s_to", name);
+    return coning_errk(err, rc, key, "%s", err->msg);
+  }
+  if (a->log && !(ax->v0 > 0 && ax->v1 > 0)) {
+    snprintf(key, sizeof key, "run.%s_scale", name);
+    return coning_errk(err, CONING_EINPUT, key,
+                       "log needs positive end points, got %g and %g %s",
+                       ax->v0, ax->v1, u);
+  }
   ax->n = (size_t)a->n;
   ax->log = a->log;
   return CONING_OK;
@@ -961,19 +968,18 @@ static int ls_check(const coning_case *c, coning_err *err)
 {
   const ls_settings *ss = c->s;
   if (!c->model->steady)
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: analysis: model %s declares no steady motion, so "
+    return coning_errk(err, CONING_EINPUT, "analysis",
+                       "model %s declares no steady motion, so "
                        "linear_stability does not apply to it",
-                       coning_deck_file(c->deck), c->model->name);
+                       c->model->name);
   axis a;
   int rc;
   if (ss->scan.path[0] && (rc = axis_setup(c, &ss->scan, "scan", &a, err)))
     return rc;
   if (!!ss->mx.path[0] != !!ss->my.path[0])
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: run: map_x and map_y go together (a map has two "
-                       "axes)",
-                       coning_deck_file(c->deck));
+    return coning_errk(err, CONING_EINPUT,
+                       ss->mx.path[0] ? "run.map_x" : "run.map_y",
+                       "map_x and map_y go together (a map has two axes)");
   if (ss->mx.path[0] && ((rc = axis_setup(c, &ss->mx, "map_x", &a, err)) ||
                          (rc = axis_setup(c, &ss->my, "map_y", &a, err))))
     return rc;

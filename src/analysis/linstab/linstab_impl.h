@@ -19,8 +19,8 @@ typedef struct {
 } coning_linstab_ref;
 
 /* Resolve "parameters.KEY", "initial.KEY", "KEY" (parameters, then
- * initial), with "[i]" for a vector element. CONING_EINPUT naming `what`
- * (the setting) when it is not a real value of the model. */
+ * initial), with "[i]" for a vector element. CONING_EINPUT with the key
+ * run.<what> (the setting) when it is not a real value of the model. */
 int coning_linstab_ref_find(const coning_model *m, const char *path,
                             const char *what, coning_linstab_ref *r,
                             coning_err *err);

@@ -20,6 +20,8 @@ int coning_linstab_ref_find(const coning_model *m, const char *path,
 {
   memset(r, 0, sizeof *r);
   snprintf(r->path, sizeof r->path, "%s", path);
+  char rk[80]; /* the setting's deck key, for the message's position */
+  snprintf(rk, sizeof rk, "run.%s", what);
   char key[96];
   int sec = -1;
   const char *k = path;
@@ -34,9 +36,8 @@ int coning_linstab_ref_find(const coning_model *m, const char *path,
     char *end;
     elem = strtol(br + 1, &end, 10);
     if (end == br + 1 || *end != ']' || end[1] || elem < 0)
-      return coning_errf(err, CONING_EINPUT,
-                         "run: %s: \"%s\": expected KEY or KEY[i] with i >= 0",
-                         what, path);
+      return coning_errk(err, CONING_EINPUT, rk,
+                         "\"%s\": expected KEY or KEY[i] with i >= 0", path);
     *br = '\0';
   }
   const coning_param *q = NULL;
@@ -46,20 +47,19 @@ int coning_linstab_ref_find(const coning_model *m, const char *path,
                                    key)))
     q = coning_param_find(m->params, m->nparams, CONING_SEC_INITIAL, key);
   if (!q)
-    return coning_errf(err, CONING_EINPUT,
-                       "run: %s: \"%s\" is not a parameter or initial value "
-                       "of model %s",
-                       what, path, m->name);
+    return coning_errk(err, CONING_EINPUT, rk,
+                       "\"%s\" is not a parameter or initial value of model "
+                       "%s",
+                       path, m->name);
   if (q->type == CONING_REAL && elem < 0) {
     r->par = q;
   } else if (q->type == CONING_VEC && elem >= 0 && (size_t)elem < q->maxlen) {
     r->par = q;
     r->elem = (size_t)elem;
   } else {
-    return coning_errf(
-        err, CONING_EINPUT,
-        "run: %s: \"%s\": expected a real value of model %s%s", what, path,
-        m->name,
+    return coning_errk(
+        err, CONING_EINPUT, rk, "\"%s\": expected a real value of model %s%s",
+        path, m->name,
         q->type == CONING_VEC ? " (a vector: name its element, KEY[i])" : "");
   }
   snprintf(r->label, sizeof r->label, "%s (%s)", k,
