@@ -207,8 +207,9 @@ typedef struct coning_steady {
    * the model's rhs, jac and state_name on the kept components. */
   int (*f)(double t, const double x[], double dxdt[], const void *p, void *ws);
   int (*jac)(double t, const double x[], double *J, const void *p, void *ws);
-  /* Coordinate names (with or without a chart; NULL: the model's
-   * state_name of the kept component). */
+  /* Names: of chart coordinate i (f set), else of state component i (a
+   * fuller state_name for the linearisation); NULL: the model's
+   * state_name. */
   const char *(*name)(const void *p, size_t i);
   /* Energy of each coordinate in a mode (optional): e[i], i < n, for the
    * root sr + i si with right eigenvector vr + i vi (the coordinates' own

@@ -191,9 +191,8 @@ const char *coning_linstab_coord_name(const coning_linstab *w, size_t i,
   const coning_steady *s = &w->st;
   const char *nm = NULL;
   if (i < s->n) {
-    if (s->name)
-      nm = s->name(w->p, i);
-    else if (!s->f && w->m->state_name)
+    if (s->name) nm = s->name(w->p, s->f ? i : s->idx[i]);
+    if (!nm && !s->f && w->m->state_name)
       nm = w->m->state_name(w->p, s->idx[i]);
   }
   if (nm) return nm;
