@@ -185,6 +185,8 @@ typedef struct coning_steady {
                      and its rate) share a group id; -1: its own */
   double period;  /* 0: an equilibrium of the coordinates (eigenvalues);
                      > 0: periodic, of this period (Floquet, needs f NULL) */
+  double *advance; /* [dim] what coordinate i gains over one period (2 pi
+                      for a rotor angle; 0 unless set) */
   size_t nnull;   /* right null directions: cyclic coordinates kept, the
                      tangent of a family of steady motions */
   double *null;   /* row k (n values) at null + k * dim */

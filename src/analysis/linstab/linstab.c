@@ -52,7 +52,7 @@ struct coning_linstab {
   size_t cap; /* dim capacity of every array */
   /* the steady motion */
   coning_steady st;
-  double *y, *x, *scale, *weight, *nullrows, *consrows;
+  double *y, *x, *scale, *weight, *advance, *nullrows, *consrows;
   size_t *idx;
   int *kind, *group;
   /* scratch */
@@ -80,13 +80,15 @@ void coning_linstab_opts_default(coning_linstab_opts *o)
 
 static void free_arrays(coning_linstab *w)
 {
-  free(w->y), free(w->x), free(w->scale), free(w->weight), free(w->nullrows);
+  free(w->y), free(w->x), free(w->scale), free(w->weight), free(w->advance);
+  free(w->nullrows);
   free(w->consrows), free(w->idx), free(w->kind), free(w->group);
   free(w->yy), free(w->fy), free(w->fp), free(w->fm), free(w->xp);
   free(w->J), free(w->J2), free(w->A), free(w->vl), free(w->vr);
   free(w->wr), free(w->wi), free(w->basisN), free(w->basisC), free(w->en);
   free(w->modes);
-  w->y = w->x = w->scale = w->weight = w->nullrows = w->consrows = NULL;
+  w->y = w->x = w->scale = w->weight = w->advance = NULL;
+  w->nullrows = w->consrows = NULL;
   w->idx = NULL, w->kind = w->group = NULL;
   w->yy = w->fy = w->fp = w->fm = w->xp = NULL;
   w->J = w->J2 = w->A = w->vl = w->vr = w->wr = w->wi = NULL;
@@ -104,6 +106,7 @@ static int grow(coning_linstab *w, size_t dim, coning_err *err)
   w->x = malloc(d * sizeof *w->x);
   w->scale = malloc(d * sizeof *w->scale);
   w->weight = malloc(d * sizeof *w->weight);
+  w->advance = malloc(d * sizeof *w->advance);
   w->nullrows = malloc(CONING_STEADY_MAX_NULL * d * sizeof *w->nullrows);
   w->consrows = malloc(CONING_STEADY_MAX_NULL * d * sizeof *w->consrows);
   w->idx = malloc(d * sizeof *w->idx);
@@ -125,7 +128,7 @@ static int grow(coning_linstab *w, size_t dim, coning_err *err)
   w->basisC = malloc(k * d * sizeof *w->basisC);
   w->en = malloc(3 * d * sizeof *w->en);
   w->modes = malloc(d * sizeof *w->modes);
-  if (!w->y || !w->x || !w->scale || !w->weight || !w->nullrows ||
+  if (!w->y || !w->x || !w->scale || !w->weight || !w->advance || !w->nullrows ||
       !w->consrows || !w->idx || !w->kind || !w->group || !w->yy || !w->fy ||
       !w->fp || !w->fm || !w->xp || !w->J || !w->J2 || !w->A || !w->vl ||
       !w->vr || !w->wr || !w->wi || !w->basisN || !w->basisC || !w->en ||
@@ -826,7 +829,8 @@ static int monodromy(coning_linstab *w, coning_err *err)
   /* closure of the steady orbit on the kept coordinates */
   double clo = 0;
   for (size_t i = 0; i < n; i++)
-    clo = fmax(clo, fabs(y1[s->idx[i]] - s->y[s->idx[i]]) / s->scale[i]);
+    clo = fmax(clo, fabs(y1[s->idx[i]] - s->y[s->idx[i]] - s->advance[i]) /
+                        s->scale[i]);
   w->r.residual = clo;
   free(buf);
   return CONING_OK;
@@ -847,8 +851,9 @@ int coning_linstab_eval(coning_linstab *w, const void *p,
   s->dim = dim;
   s->y = w->y, s->x = w->x, s->idx = w->idx, s->scale = w->scale;
   s->weight = w->weight;
+  s->advance = w->advance;
   for (size_t i = 0; i < dim; i++)
-    w->weight[i] = 1.0;
+    w->weight[i] = 1.0, w->advance[i] = 0.0;
   s->kind = w->kind, s->group = w->group;
   s->null = w->nullrows, s->cons = w->consrows;
   s->nutation = NAN;
