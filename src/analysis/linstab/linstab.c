@@ -461,6 +461,9 @@ static int roots(coning_linstab *w, const double *M, double T, coning_err *err)
   const double ztol = w->o.zero_tol * rad;
   double *zr = w->fp, *zi = w->fm, *lr = w->xp, *li = w->yy; /* n each */
   r->nmodes = r->nzero = 0;
+  /* declared directions already given as a zero root's name: a cluster of
+   * zero roots is named by distinct directions where it can be */
+  int used_n[CONING_STEADY_MAX_NULL] = {0}, used_c[CONING_STEADY_MAX_NULL] = {0};
   r->max_re = -INFINITY;
   for (size_t j = 0; j < n; j++) {
     if (w->wi[j] < 0.0) continue; /* the conjugate of j - 1 */
@@ -558,42 +561,44 @@ static int roots(coning_linstab *w, const double *M, double T, coning_err *err)
         r->nzero += pair ? 2 : 1;
         const char *why = NULL;
         char cb[48];
-        if (shC >= w->o.null_share) {
-          /* the conserved quantity whose gradient it is most like */
-          double bv = -1;
-          for (size_t k = 0; k < s->ncons; k++) {
-            double dr = 0, di = 0, nn = 0;
-            for (size_t i = 0; i < n; i++) {
-              const double c = s->cons[k * s->dim + i] * s->scale[i];
-              dr += c * lr[i], di += c * li[i], nn += c * c;
-            }
-            const double v = nn > 0 ? (dr * dr + di * di) / nn : 0;
-            if (v > bv) bv = v, why = s->cons_name[k];
+        /* the declared direction it projects on most (normalised), those
+         * already naming a zero root counted a thousandth: a cluster of
+         * zero roots gets distinct names where it can */
+        const int cons = shC >= w->o.null_share;
+        const size_t nd = cons ? s->ncons : s->nnull;
+        int *used = cons ? used_c : used_n;
+        double bv = -1, braw = -1;
+        int kb = -1;
+        for (size_t k = 0; k < nd; k++) {
+          double dr = 0, di = 0, nn = 0;
+          for (size_t i = 0; i < n; i++) {
+            const double c = cons ? s->cons[k * s->dim + i] * s->scale[i]
+                                  : s->null[k * s->dim + i] / s->scale[i];
+            dr += c * (cons ? lr[i] : zr[i]), di += c * (cons ? li[i] : zi[i]);
+            nn += c * c;
           }
-        } else {
-          /* a declared right direction, or a cyclic column */
-          double bv = -1;
-          for (size_t k = 0; k < s->nnull; k++) {
-            double dr = 0, di = 0, nn = 0;
-            for (size_t i = 0; i < n; i++) {
-              const double c = s->null[k * s->dim + i] / s->scale[i];
-              dr += c * zr[i], di += c * zi[i], nn += c * c;
-            }
-            const double v = nn > 0 ? (dr * dr + di * di) / nn : 0;
-            if (v > bv) bv = v, why = s->null_name[k];
-          }
+          const double v = nn > 0 ? (dr * dr + di * di) / nn : 0;
+          braw = fmax(braw, v);
+          if (v * (used[k] ? 1e-3 : 1.0) > bv)
+            bv = v * (used[k] ? 1e-3 : 1.0), kb = (int)k;
+        }
+        if (kb >= 0) why = cons ? s->cons_name[kb] : s->null_name[kb];
+        if (!cons) {
+          /* a structurally zero column explains it better: cyclic */
           double cv = -1;
           size_t ci = 0;
-          for (size_t i = 0; i < n; i++)
-            if (zr[i] * zr[i] + zi[i] * zi[i] > cv)
-              cv = zr[i] * zr[i] + zi[i] * zi[i], ci = i;
-          if (!why || bv < 0.5 * cv) {
+          for (size_t i = 0; i < n; i++) {
+            const double a = zr[i] * zr[i] + zi[i] * zi[i];
+            if (a > cv) cv = a, ci = i;
+          }
+          if (kb < 0 || braw < 0.5 * cv) {
             char nb[32];
             snprintf(cb, sizeof cb, "cyclic %s",
                      coning_linstab_coord_name(w, ci, nb, sizeof nb));
-            why = cb;
+            why = cb, kb = -1;
           }
         }
+        if (kb >= 0) used[kb] = 1;
         snprintf(md->label, sizeof md->label, "zero: %s", why ? why : "?");
         continue;
       }
