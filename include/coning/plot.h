@@ -35,7 +35,8 @@ enum {
  * light grey) whose centres run evenly from (x0, y0) to (x1, y1) -- in log10
  * when the panel's axis is log -- coloured on a diverging scale (blue
  * below zero, white at zero, red above; |z| clipped at zmax), with a
- * colour bar labelled zlabel on the right. */
+ * colour bar labelled zlabel on the right; the panel's series are drawn
+ * over it in black. */
 typedef struct {
   const double *z;
   size_t nx, ny;

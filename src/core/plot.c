@@ -267,11 +267,16 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
       by[m] = y;
       m++;
     }
-    plcol0((PLINT)(2 + s % 9));
+    /* over a map, curves in black: the palette's colours are the map's */
+    plcol0(p->image ? 1 : (PLINT)(2 + s % 9));
     pllsty(se->style == 2 ? 2 : 1);
     plwidth(1.5);
-    if (se->style == 1)
+    if (se->style == 1) {
+      /* over a map, small dots: a boundary of many cells */
+      if (p->image) plssym(0, 0.45 * cs);
       plpoin((PLINT)m, bx, by, 17);
+      if (p->image) plssym(0, 1.3 * cs);
+    }
     else if (m > 1)
       plline((PLINT)m, bx, by);
     pllsty(1);

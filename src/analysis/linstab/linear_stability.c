@@ -877,7 +877,7 @@ static int map(coning_job *job, const ls_settings *ss,
     double *tmp = malloc(n * sizeof *tmp);
     size_t m = 0;
     for (size_t k = 0; tmp && k < n; k++)
-      if (isfinite(st.max_re[k]) && st.max_re[k] != 0)
+      if (isfinite(st.max_re[k]) && st.verdict[k] != CONING_LINSTAB_MARGINAL)
         tmp[m++] = fabs(st.max_re[k]);
     double ref = 1.0;
     if (m) {
@@ -905,10 +905,17 @@ static int map(coning_job *job, const ls_settings *ss,
     fig.title =
         coning_plot_title(c->model->name, "stability map",
                           coning_deck_file(c->deck), title, sizeof title);
-    snprintf(pt, sizeof pt,
-             "%zu stable (blue), %zu unstable (red), %zu marginal (white), "
-             "%zu without a result (grey)",
-             nst, nun, nmar, nfail);
+    /* the counts, those present only: the title stays clear of PLplot's
+     * axis-exponent label at the top left */
+    pt[0] = '\0';
+    const size_t cnt[4] = {nst, nun, nmar, nfail};
+    static const char *const what[4] = {"stable (blue)", "unstable (red)",
+                                        "marginal (white)",
+                                        "without a result (grey)"};
+    for (int q = 0; q < 4; q++)
+      if (cnt[q])
+        snprintf(pt + strlen(pt), sizeof pt - strlen(pt), "%s%zu %s",
+                 pt[0] ? ", " : "", cnt[q], what[q]);
     snprintf(zl, sizeof zl,
              "asinh(max Re / %.3g 1/s), max Re of the non-zero roots", ref);
     im.zlabel = zl;
@@ -919,9 +926,37 @@ static int map(coning_job *job, const ls_settings *ss,
                                   .image = &im,
                                   .logx = ax[0].log,
                                   .logy = ax[1].log};
+    /* the stability boundary: a point between every two neighbouring cells
+     * of which one is unstable and the other not */
+    double *bx = malloc(4 * n * sizeof *bx);
+    size_t nb = 0;
+    for (size_t iy = 0; bx && iy < ny; iy++)
+      for (size_t ix = 0; ix < nx; ix++) {
+        const size_t k = iy * nx + ix;
+        const int u0 = st.verdict[k] == CONING_LINSTAB_UNSTABLE;
+        if (st.verdict[k] < 0) continue;
+        const double x0 = axis_value(&ax[0], ix), y0 = axis_value(&ax[1], iy);
+        if (ix + 1 < nx && st.verdict[k + 1] >= 0 &&
+            (st.verdict[k + 1] == CONING_LINSTAB_UNSTABLE) != u0) {
+          const double x1 = axis_value(&ax[0], ix + 1);
+          bx[nb] = ax[0].log ? sqrt(x0 * x1) : 0.5 * (x0 + x1);
+          bx[2 * n + nb++] = y0;
+        }
+        if (iy + 1 < ny && st.verdict[k + nx] >= 0 &&
+            (st.verdict[k + nx] == CONING_LINSTAB_UNSTABLE) != u0) {
+          const double y1 = axis_value(&ax[1], iy + 1);
+          bx[nb] = x0;
+          bx[2 * n + nb++] = ax[1].log ? sqrt(y0 * y1) : 0.5 * (y0 + y1);
+        }
+      }
+    if (bx && nb) {
+      fig.panel[0].series[0] = (coning_series){bx, bx + 2 * n, nb, NULL, 1};
+      fig.panel[0].nseries = 1;
+    }
     fig.width = 1000;
     fig.height = 820;
     rc = coning_plot_write(&fig, job->out, "map", err);
+    free(bx);
   }
 out:
   study_free(&st);
