@@ -1,12 +1,16 @@
 /* coning/coning.h -- the whole public API. */
 #ifndef CONING_CONING_H
 #define CONING_CONING_H
+#include "coning/aero.h"
 #include "coning/analysis.h"
+#include "coning/atmosphere.h"
+#include "coning/ballistics.h"
 #include "coning/clock.h"
 #include "coning/deck.h"
 #include "coning/err.h"
 #include "coning/history.h"
 #include "coning/integrate.h"
+#include "coning/limits.h"
 #include "coning/linalg.h"
 #include "coning/model.h"
 #include "coning/output.h"
@@ -15,5 +19,6 @@
 #include "coning/run.h"
 #include "coning/sweep.h"
 #include "coning/sweep_map.h"
+#include "coning/table.h"
 #include "coning/units.h"
 #endif
