@@ -17,6 +17,7 @@
 #include "coning/flex.h"
 #include "coning/linstab.h"
 #include "coning/missile.h"
+#include "coning/projectile.h"
 
 /* Run the case's analysis with no output directory; the summary results. */
 static coning_summary *run_case(tcase *t)
@@ -299,6 +300,68 @@ static void test_seed003(void)
   tcase_close(&t);
 }
 
+/* McCoy's .308 (mccoy_308.yaml) with gravity, on projectile_linear: the
+ * roots about the yaw of repose against projectile_stability's exact arms
+ * (derived lambda_F/S_per_s, omega_F/S: the roots of the characteristic
+ * quadratic, times V/d), 1e-6 (measured ~1e-15: the model's analytic
+ * Jacobian); no zero roots. The scan over the spin, bisected on the
+ * verdict, against McCoy's exact criterion 1/S_g = S_d (2 - S_d) solved
+ * for p with the groups here (P is proportional to p, M, H, T are not):
+ * 1e-9 (100 halvings; the criterion is exact for the quadratic). The
+ * deck's 16336 rad/s is below it: McCoy's example has S_d = 0.115, the slow
+ * arm grows (projectile_stability says so too). */
+#define PRJ_308                                                                \
+  "model: projectile_linear\n"                                                 \
+  "parameters: {m: 168 grain, d: 0.308 in, I_x: 7.2231487e-8 kg m^2,\n"        \
+  "  I_y: 5.3817709e-7 kg m^2, V: 2600 ft/s, p: 16336.442 rad/s,\n"            \
+  "  rho: 1.2250065 kg/m^3, a: 340.294 m/s, C_D0: 0.331, C_La: 2.75,\n"        \
+  "  C_Ma: 2.63, C_Mq_Mad: -8.2, C_Mpa: -0.22, rate_convention: qd/V,\n"       \
+  "  theta: 30 deg}\n"                                                         \
+  "analysis: linear_stability\n"
+static void test_projectile(void)
+{
+  tcase t;
+  CHECK(tcase_open(&t, PRJ_308) == 0, "deck: %s", t.err.msg);
+  coning_summary *s = run_case(&t);
+  CHECK(s != NULL, "run: %s", t.err.msg);
+  if (s) {
+    const coning_projectile_params *p = t.c.p;
+    double re[8], im[8];
+    const size_t n = res_roots(s, re, im, 8);
+    CHECK(n == 2, "%zu roots", n);
+    CHECK(nearest(re, im, n, p->lamF_s, p->omF_s) < 1e-6, "fast arm");
+    CHECK(nearest(re, im, n, p->lamS_s, p->omS_s) < 1e-6, "slow arm");
+    printf("projectile fast arm: linear_stability off by %.2g, slow %.2g\n",
+           nearest(re, im, n, p->lamF_s, p->omF_s),
+           nearest(re, im, n, p->lamS_s, p->omS_s));
+    CHECK(res_num(s, "zero_roots") == 0, "zero roots %g",
+          res_num(s, "zero_roots"));
+    CHECK(p->rep_right != 0, "a yaw of repose (gravity on)");
+    CHECK(!strcmp(res_text(s, "verdict"), p->stable ? "stable" : "unstable"),
+          "verdict %s, projectile_stability %d", res_text(s, "verdict"),
+          p->stable);
+    coning_summary_free(s);
+  }
+  tcase_close(&t);
+  CHECK(tcase_open(&t, PRJ_308 "run: {scan: p, scan_from: 2000 rad/s, "
+                               "scan_to: 40000 rad/s, scan_n: 10}\n") == 0,
+        "deck: %s", t.err.msg);
+  s = run_case(&t);
+  CHECK(s != NULL, "run: %s", t.err.msg);
+  if (s) {
+    const coning_projectile_params *p = t.c.p;
+    const coning_bal_groups *g = &p->gr;
+    const double Sd = 2 * g->T / g->H;
+    const double Preq = sqrt(4 * g->M / (Sd * (2 - Sd)));
+    const double preq = Preq / g->P * p->p0; /* P is linear in p */
+    printf("projectile neutral spin: scan %.12g, criterion %.12g rad/s\n",
+           res_num(s, "scan_boundary"), preq);
+    CHECK_REL(res_num(s, "scan_boundary"), preq, 1e-9);
+    coning_summary_free(s);
+  }
+  tcase_close(&t);
+}
+
 /* Seed 002's simplified gyrostat: s = i V sigma0 for the three roots of the
  * cubic (22) (derived V), to 1e-9 (analytic Jacobian of a linear model). */
 static void test_simplified(void)
@@ -485,6 +548,7 @@ int main(void)
   test_aec();
   test_flex();
   test_seed003();
+  test_projectile();
   test_simplified();
   test_major_axis();
   test_studies();

@@ -178,6 +178,28 @@ static const char *state_name(const void *p, size_t i)
   return i < CONING_PL_NSTATE ? names[i] : "?";
 }
 
+/* The steady motion for linear_stability: the yaw of repose (the constant
+ * particular solution -(M + iPT + E) xi_R = F, derived rep_right/down) at
+ * rest; all four states kept. Its roots are (V/d) times the exact arms of
+ * projectile_stability (tests/linear_stability_test.c). */
+static int steady(const void *vp, void *ws, coning_steady *s, coning_err *err)
+{
+  const PRJ *p = vp;
+  (void)ws, (void)err;
+  const double wref = fmax(fmax(fabs(p->omF_s), fabs(p->omS_s)), 1e-3);
+  s->y[CONING_PL_XR] = p->rep_right;
+  s->y[CONING_PL_XI] = p->rep_down;
+  coning_steady_keep(s, CONING_PL_XR, CONING_COORD_NUTATION, 1.0, 0);
+  coning_steady_keep(s, CONING_PL_XI, CONING_COORD_NUTATION, 1.0, 1);
+  coning_steady_keep(s, CONING_PL_DXR, CONING_COORD_NUTATION, wref, 0);
+  coning_steady_keep(s, CONING_PL_DXI, CONING_COORD_NUTATION, wref, 1);
+  snprintf(s->note, sizeof s->note,
+           "aeroballistic frame at V = %g m/s, p = %g rad/s: perturbations "
+           "of the yaw of repose (%.3g, %.3g) rad",
+           p->V, p->p0, p->rep_right, p->rep_down);
+  return CONING_OK;
+}
+
 static const coning_param params[] = {
     CONING_PROJECTILE_PARAMS,
     CONING_PARAM_REAL(CONING_SEC_PARAM, PRJ, V, "V", "m/s", NAN, 0, INFINITY,
@@ -295,4 +317,5 @@ const coning_model coning_model_projectile_linear = {
     .plot_outputs = plot_outputs,
     /* small yaw: sin(alpha_t) ~ alpha_t */
     .cone_valid_max = 30.0 * M_PI / 180.0,
+    .steady = steady,
 };
