@@ -1,12 +1,14 @@
-/* coning/integrate.h -- ODE integration through GSL odeiv2.
+/* coning/integrate.h -- ODE integration: dop853 (coning/dop853.h) or GSL
+ * odeiv2's methods.
  *
  * Adaptive stepping to t_end with the output sampled every dt_out without
- * constraining the step: a sample falling inside an accepted step is
- * produced by one extra step of the same method from the step's start
- * (explicit Runge-Kutta methods); implicit and multistep methods step to
- * the sample times. Events the model declares (next_event) are stepped to
- * exactly. The integrator and the model's workspace are allocated once and
- * reused across runs (cone sweeps). */
+ * constraining the step: a sample falling inside an accepted step comes
+ * from dop853's continuous extension (3 evaluations per step with
+ * samples), or for GSL's explicit Runge-Kutta methods from one extra step
+ * of the same method from the step's start; implicit and multistep
+ * methods step to the sample times. Events the model declares
+ * (next_event) are stepped to exactly. The integrator and the model's
+ * workspace are allocated once and reused across runs (cone sweeps). */
 #ifndef CONING_INTEGRATE_H
 #define CONING_INTEGRATE_H
 
@@ -20,11 +22,13 @@ extern "C" {
 
 /* The integration methods: the one list (name, stiff, explicit
  * Runge-Kutta), from which integrate.c builds its table and
- * CONING_INTEG_CHOICES the "rk8pd|rkf45|..." choices of deck tables.
- * The first is the default. */
+ * CONING_INTEG_CHOICES the "auto|dop853|rk8pd|..." choices of deck tables.
+ * The first, auto, is the default: the model's integ_method, else dop853
+ * (ours, coning/dop853.h); the rest are GSL odeiv2's
+ * (gsl_odeiv2_step_<name>). */
 /* clang-format off */
-#define CONING_INTEG_METHODS(FIRST, NEXT)                                      \
-  FIRST(rk8pd, 0, 1)                                                           \
+#define CONING_INTEG_GSL_METHODS(NEXT)                                         \
+  NEXT(rk8pd, 0, 1)                                                            \
   NEXT(rkf45, 0, 1)                                                            \
   NEXT(rkck, 0, 1)                                                             \
   NEXT(rk4, 0, 1)                                                              \
@@ -36,13 +40,15 @@ extern "C" {
   NEXT(bsimp, 1, 0)                                                            \
   NEXT(msbdf, 1, 0)
 /* clang-format on */
-#define CONING_INTEG_FIRST_(name, stiff, rk) #name
-#define CONING_INTEG_NEXT_(name, stiff, rk)  "|" #name
+#define CONING_INTEG_NEXT_(name, stiff, rk) "|" #name
 #define CONING_INTEG_CHOICES                                                   \
-  CONING_INTEG_METHODS(CONING_INTEG_FIRST_, CONING_INTEG_NEXT_)
+  "auto|dop853" CONING_INTEG_GSL_METHODS(CONING_INTEG_NEXT_)
 
 typedef struct {
-  const char *method;      /* one of CONING_INTEG_CHOICES (default rk8pd) */
+  const char *method;      /* auto (default: the model's integ_method, else
+                              dop853), dop853, or GSL's rk8pd, rkf45, rkck,
+                              rk4, rk2, msadams, rk4imp, rk2imp, rk1imp,
+                              bsimp, msbdf (stiff) */
   double rtol, atol;       /* GSL standard control on y */
   double h0;               /* first step, s (0: auto) */
   double hmax;             /* largest step, s (0 or inf: none) */
@@ -56,7 +62,7 @@ typedef struct {
  * the cheapest model; beyond it h_max is a typo, not a choice. */
 #define CONING_INTEG_MAX_STEPS 1e12
 
-/* Defaults: rk8pd, rtol 1e-10, atol 1e-12, t0 0, t_end 0, dt_out 0. */
+/* Defaults: auto, rtol 1e-10, atol 1e-12, t0 0, t_end 0, dt_out 0. */
 void coning_integ_opts_default(coning_integ_opts *o);
 
 typedef struct {
@@ -69,6 +75,7 @@ typedef struct {
   double t;               /* time reached */
   double h;               /* last step size */
   double wall_s;          /* wall time of the run */
+  const char *method;     /* the method used (auto resolved) */
 } coning_integ_stats;
 
 /* Called at t0 and every dt_out (and at t_end). Non-zero return stops the
