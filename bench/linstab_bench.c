@@ -2,8 +2,11 @@
  *   jac   Jacobian (central differences with the half-step check, as the
  *         analysis runs by default) + eigenvalues and vectors of a ~40-state
  *         model: seed 002's vehicle with four baseline appendages (37
- *         coordinates; the configurable spinner's case when it is in the
- *         tree, `linstab_bench jac spinner`): target < 10 ms;
+ *         coordinates), and the configurable spinner with 40 (four free
+ *         rotors, four whips of two modes from modal data, four pendulums,
+ *         two slugs, a ring and a spring-mass on the platform; its steady
+ *         state's Newton solve and the family tangents included): target
+ *         < 10 ms;
  *   map   a 200 x 200 stability map of a gyrostat with one damper -- the
  *         rigid AE-C, platform, rotor and ring damper (seed 000, a
  *         gyrostat with a viscous ring) -- over rotor spin and ring
@@ -33,6 +36,42 @@ static const char *jac_deck =
     "analysis: linear_stability\n"
     "run: {jacobian: numerical}\n";
 
+/* 3 + 4 + 4 x 2 x 2 + 4 x 2 + 2 x 3 + 1 + 2 = 40 coordinates */
+static const char *spinner_fmt =
+    "model: spinner\n"
+    "parameters:\n"
+    "  mass: 120\n  J11: 100\n  J22: 100\n  J33: 150\n"
+    "  rotors:\n"
+    "    - {name: r1, axis: [0, 0, 1], C: 1, spin: 30}\n"
+    "    - {name: r2, axis: [0, 0, 1], C: 1, spin: -20}\n"
+    "    - {name: r3, axis: [0, 0, 1], C: 2, spin: 10}\n"
+    "    - {name: r4, axis: [0, 0, 1], C: 0.5, spin: 50}\n"
+    "  appendages:\n"
+    "    - {file: %s/examples/spinner/whip.yaml}\n"
+    "    - {file: %s/examples/spinner/whip.yaml, frame: [0, -1, 0, 1, 0, 0, "
+    "0, 0, 1]}\n"
+    "    - {file: %s/examples/spinner/whip.yaml, frame: [-1, 0, 0, 0, -1, 0, "
+    "0, 0, 1]}\n"
+    "    - {file: %s/examples/spinner/whip.yaml, frame: [0, 1, 0, -1, 0, 0, "
+    "0, 0, 1]}\n"
+    "  dampers:\n"
+    "    - {type: pendulum, hinge: [0.8, 0, 0.5], axis: [0, 0, 1], arm: [1, "
+    "0, 0], length: 0.2, mass: 0.1, c: 0.01}\n"
+    "    - {type: pendulum, hinge: [0, 0.8, 0.5], axis: [0, 0, 1], arm: [0, "
+    "1, 0], length: 0.2, mass: 0.1, c: 0.01}\n"
+    "    - {type: pendulum, hinge: [-0.8, 0, 0.5], axis: [0, 0, 1], arm: [-1, "
+    "0, 0], length: 0.2, mass: 0.1, c: 0.01}\n"
+    "    - {type: pendulum, hinge: [0, -0.8, 0.5], axis: [0, 0, 1], arm: [0, "
+    "-1, 0], length: 0.2, mass: 0.1, c: 0.01}\n"
+    "    - {type: slug, at: [0, 0, 0.5], mass: 1, J: 0.5, nu: 0.2}\n"
+    "    - {type: slug, at: [0, 0, -0.5], mass: 1, J: 0.5, nu: 0.4}\n"
+    "    - {type: ring, at: [0.5, 0, 0], axis: [1, 0, 0], beta: 0.2, gamma: "
+    "0.1}\n"
+    "    - {type: spring_mass, at: [1, 0, 0], axis: [0, 0, 1], mass: 0.1, k: "
+    "0.05, c: 0.01}\n"
+    "initial:\n  w: [0, 0, 1.8849555921538759]\n"
+    "analysis: linear_stability\n";
+
 static const char *map_deck =
     "model: aec_bearing\n"
     "parameters: {m: 751.97, m_rotor: 13.32, b: 0.442, b_rotor: 0.096,\n"
@@ -46,6 +85,15 @@ static const char *map_deck =
 static double now(void)
 {
   return omp_get_wtime();
+}
+
+/* this thread's CPU time: on a shared machine (load above the cores) the
+ * wall time includes the waits for a core; the CPU time does not */
+static double cpu_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static int cmpd(const void *a, const void *b)
@@ -80,33 +128,43 @@ int main(int argc, char **argv)
   coning_units *u = coning_units_alloc(&e);
   coning_deck *d = NULL;
   coning_case c;
-  if (!u || open_case(jac_deck, u, &d, &c, &e)) {
-    fprintf(stderr, "linstab_bench: %s\n", e.msg);
-    return 1;
-  }
-  /* Jacobian + roots of the ~40-state case: the engine alone */
-  coning_linstab_opts o;
-  coning_linstab_opts_default(&o);
-  o.jacobian = CONING_LINSTAB_JAC_NUMERICAL;
-  coning_linstab *w = coning_linstab_alloc(c.model, &o, &e);
-  const coning_linstab_result *r = NULL;
-  double *t = malloc((size_t)(reps > 0 ? reps : 1) * 50 * sizeof *t);
-  int inner = 50;
-  for (int k = 0; k < reps * inner; k++) {
-    const double t0 = now();
-    if (coning_linstab_eval(w, c.p, &r, &e)) {
+  double *t = malloc((size_t)(reps > 0 ? reps : 1) * 100 * sizeof *t);
+  char what[160], spinner_deck[4000];
+  snprintf(spinner_deck, sizeof spinner_deck, spinner_fmt,
+           CONING_BENCH_SOURCE_DIR, CONING_BENCH_SOURCE_DIR,
+           CONING_BENCH_SOURCE_DIR, CONING_BENCH_SOURCE_DIR);
+  const char *jdecks[2] = {jac_deck, spinner_deck};
+  for (int q = 0; q < 2; q++) {
+    if (!u || open_case(jdecks[q], u, &d, &c, &e)) {
       fprintf(stderr, "linstab_bench: %s\n", e.msg);
       return 1;
     }
-    t[k] = now() - t0;
+    /* Jacobian + roots of the ~40-state case: the engine alone */
+    coning_linstab_opts o;
+    coning_linstab_opts_default(&o);
+    o.jacobian = CONING_LINSTAB_JAC_NUMERICAL;
+    coning_linstab *w = coning_linstab_alloc(c.model, &o, &e);
+    const coning_linstab_result *r = NULL;
+    const int inner = 50;
+    double *tc = t + reps * inner;
+    for (int k = 0; k < reps * inner; k++) {
+      const double t0 = now(), c0 = cpu_now();
+      if (coning_linstab_eval(w, c.p, &r, &e)) {
+        fprintf(stderr, "linstab_bench: %s\n", e.msg);
+        return 1;
+      }
+      t[k] = now() - t0;
+      tc[k] = cpu_now() - c0;
+    }
+    snprintf(what, sizeof what, "jac+eig, %s, n = %zu (%zu rhs)", c.model->name,
+             r->n, r->nrhs);
+    report(what, t, reps * inner, 10e-3);
+    snprintf(what, sizeof what, "  the same, thread CPU time");
+    report(what, tc, reps * inner, 10e-3);
+    coning_linstab_free(w);
+    coning_case_release(&c);
+    coning_deck_free(d);
   }
-  char what[160];
-  snprintf(what, sizeof what, "jac+eig, %s, n = %zu (%zu rhs)", c.model->name,
-           r->n, r->nrhs);
-  report(what, t, reps * inner, 10e-3);
-  coning_linstab_free(w);
-  coning_case_release(&c);
-  coning_deck_free(d);
 
   if (open_case(map_deck, u, &d, &c, &e)) {
     fprintf(stderr, "linstab_bench: %s\n", e.msg);

@@ -82,6 +82,8 @@ typedef struct {
   int cancelling;       /* |sum| < 0.1 sum |sigma_j| (signs compete) */
   int carrier_resonant; /* a carrier turns near the inertial nutation
                            rate (|lambda_K| small): 0/0 in sigma_j */
+  int asymmetric;       /* the vehicle's transverse inertias differ by more
+                           than 5 %: the nutation is elliptical */
   int sign_agrees;      /* sign of sigma == sign of eig_rate */
 } coning_linstab_sink;
 

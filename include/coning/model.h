@@ -237,6 +237,9 @@ typedef struct coning_steady {
   double nutation; /* expected nutation frequency in these coordinates
                       (rad/s; NAN: none): picks the mode the energy-sink
                       estimates are compared with */
+  double asym;     /* transverse asymmetry (I1 - I2)/(I1 + I2) of the
+                      vehicle, dampers frozen: the energy sink assumes a
+                      circular nutation (5.4 item 4); 0 unless set */
   int forced;      /* 1: additive forcing (unbalance, jets, a constant
                       torque) is left out: the residual is not checked */
   char note[200];  /* the frame and what was removed, one line */

@@ -114,7 +114,8 @@ static int axis_setup(const coning_case *c, const axis_settings *a,
                       const char *name, axis *ax, coning_err *err)
 {
   memset(ax, 0, sizeof *ax);
-  int rc = coning_linstab_ref_find(c->model, a->path, name, &ax->ref, err);
+  int rc =
+      coning_linstab_ref_find(c->model, c->deck, a->path, name, &ax->ref, err);
   if (rc) return rc;
   char key[64];
   snprintf(key, sizeof key, "run.%s", name);
@@ -195,6 +196,10 @@ static void summary_sink(coning_summary *s, const coning_linstab_result *r)
   if (k->carrier_resonant)
     snprintf(why + strlen(why), sizeof why - strlen(why),
              "%sa carrier turns at the inertial nutation rate",
+             why[0] ? "; " : "");
+  if (k->asymmetric)
+    snprintf(why + strlen(why), sizeof why - strlen(why),
+             "%sthe vehicle is not axisymmetric (elliptical nutation)",
              why[0] ? "; " : "");
   coning_summary_result_text(s, "sink_flag", why[0] ? why : "reliable");
 }

@@ -128,11 +128,11 @@ static int grow(coning_linstab *w, size_t dim, coning_err *err)
   w->basisC = malloc(k * d * sizeof *w->basisC);
   w->en = malloc(3 * d * sizeof *w->en);
   w->modes = malloc(d * sizeof *w->modes);
-  if (!w->y || !w->x || !w->scale || !w->weight || !w->advance || !w->nullrows ||
-      !w->consrows || !w->idx || !w->kind || !w->group || !w->yy || !w->fy ||
-      !w->fp || !w->fm || !w->xp || !w->J || !w->J2 || !w->A || !w->vl ||
-      !w->vr || !w->wr || !w->wi || !w->basisN || !w->basisC || !w->en ||
-      !w->modes) {
+  if (!w->y || !w->x || !w->scale || !w->weight || !w->advance ||
+      !w->nullrows || !w->consrows || !w->idx || !w->kind || !w->group ||
+      !w->yy || !w->fy || !w->fp || !w->fm || !w->xp || !w->J || !w->J2 ||
+      !w->A || !w->vl || !w->vr || !w->wr || !w->wi || !w->basisN ||
+      !w->basisC || !w->en || !w->modes) {
     free_arrays(w);
     return coning_errf(err, CONING_ENOMEM,
                        "linear stability: out of memory (dimension %zu)", dim);
@@ -463,7 +463,8 @@ static int roots(coning_linstab *w, const double *M, double T, coning_err *err)
   r->nmodes = r->nzero = 0;
   /* declared directions already given as a zero root's name: a cluster of
    * zero roots is named by distinct directions where it can be */
-  int used_n[CONING_STEADY_MAX_NULL] = {0}, used_c[CONING_STEADY_MAX_NULL] = {0};
+  int used_n[CONING_STEADY_MAX_NULL] = {0},
+      used_c[CONING_STEADY_MAX_NULL] = {0};
   r->max_re = -INFINITY;
   for (size_t j = 0; j < n; j++) {
     if (w->wi[j] < 0.0) continue; /* the conjugate of j - 1 */
@@ -670,6 +671,9 @@ static void nutation_and_sink(coning_linstab *w)
   /* lambda_K ~ 0: the carrier turns at the inertial nutation rate; a
    * thousandth of the nutation frequency stands for "near" */
   k->carrier_resonant = lmin < 1e-3 * fmax(w->modes[r->nutation].freq, DBL_MIN);
+  /* (5.2) assumes a circular nutation; an elliptical one changes the
+   * rigid mode's energy split, to first order in the asymmetry */
+  k->asymmetric = fabs(s->asym) > 0.05;
   k->sign_agrees = (sum > 0) == (k->eig_rate > 0);
 }
 
@@ -906,6 +910,7 @@ int coning_linstab_eval(coning_linstab *w, const void *p,
   for (size_t i = 0; i < n; i++)
     if (fabs(w->fp[i]) / s->scale[i] > res0)
       res0 = fabs(w->fp[i]) / s->scale[i], ires = i;
+  const double fres = w->fp[ires]; /* fp is the Jacobian's scratch next */
   if ((rc = jacobian(w, err))) goto done;
   if (s->period > 0) {
     /* the Jacobian at t0 was for the check; the monodromy replaces it */
@@ -927,7 +932,7 @@ int coning_linstab_eval(coning_linstab *w, const void *p,
                      "is not one (d%s/dt = %g, %.3g of its scale %g per "
                      "characteristic time 1/%g s)",
                      m->name, coning_linstab_coord_name(w, ires, nb, sizeof nb),
-                     w->fp[ires], r->residual, s->scale[ires], r->radius);
+                     fres, r->residual, s->scale[ires], r->radius);
     goto done;
   }
   nutation_and_sink(w);

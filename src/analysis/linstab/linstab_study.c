@@ -14,9 +14,69 @@
 #include "coning/deck.h"
 #include "linstab_impl.h"
 
-int coning_linstab_ref_find(const coning_model *m, const char *path,
-                            const char *what, coning_linstab_ref *r,
-                            coning_err *err)
+/* The record levels of a path inside records: "rotors[0].motor.kp" ->
+ * rows rotors (index 0), motor (index 0), each level's fields those of
+ * the kind the deck's record has (its tag). */
+static int record_path(const coning_model *m, const coning_deck *d,
+                       const char *path, int sec, const char *rk,
+                       coning_linstab_ref *r, coning_err *err)
+{
+  char full[160];
+  snprintf(full, sizeof full, "%s%s",
+           strncmp(path, "parameters.", 11) && strncmp(path, "initial.", 8)
+               ? "parameters."
+               : "",
+           path);
+  const coning_param *tab = m->params;
+  size_t ntab = m->nparams;
+  int section = sec >= 0 ? sec : CONING_SEC_PARAM;
+  const char *p = strchr(full, '.') + 1;
+  r->nrec = 0;
+  for (;;) {
+    const size_t l = strcspn(p, ".[");
+    char name[96];
+    if (l == 0 || l >= sizeof name) break;
+    memcpy(name, p, l);
+    name[l] = '\0';
+    const coning_param *q = coning_param_find(tab, ntab, section, name);
+    if (!q) break;
+    const char *end = p + l;
+    long idx = 0;
+    if (*end == '[') {
+      char *e2;
+      idx = strtol(end + 1, &e2, 10);
+      if (e2 == end + 1 || *e2 != ']' || idx < 0) break;
+      end = e2 + 1;
+    }
+    if (*end != '.') break; /* the field itself: below */
+    if ((q->type != CONING_RECORD && q->type != CONING_RECORDS) ||
+        r->nrec == 3 || (q->type == CONING_RECORD && idx != 0))
+      break;
+    r->rec[r->nrec] = q, r->rec_i[r->nrec++] = (size_t)idx;
+    /* the next level's table: the kind the deck gives this record */
+    const coning_record_kind *k = q->nkinds ? &q->kinds[0] : NULL;
+    if (q->tag) {
+      char at[160];
+      snprintf(at, sizeof at, "%.*s", (int)(end - full), full);
+      const char *tv =
+          coning_node_text(coning_node_get(coning_deck_get(d, at), q->tag));
+      k = tv ? coning_record_kind_find(q, tv) : NULL;
+    }
+    if (!k) break;
+    tab = k->fields, ntab = k->nfields, section = CONING_SEC_FIELD;
+    p = end + 1;
+  }
+  if (r->nrec == 0)
+    return coning_errk(err, CONING_EINPUT, rk,
+                       "\"%s\": not a field of a record of model %s (or "
+                       "the deck has no such record)",
+                       path, m->name);
+  return CONING_OK;
+}
+
+int coning_linstab_ref_find(const coning_model *m, const coning_deck *d,
+                            const char *path, const char *what,
+                            coning_linstab_ref *r, coning_err *err)
 {
   memset(r, 0, sizeof *r);
   snprintf(r->path, sizeof r->path, "%s", path);
@@ -29,6 +89,33 @@ int coning_linstab_ref_find(const coning_model *m, const char *path,
     sec = CONING_SEC_PARAM, k = path + 11;
   else if (!strncmp(path, "initial.", 8))
     sec = CONING_SEC_INITIAL, k = path + 8;
+  const char *k_all = k; /* the label's: the whole path below the section */
+  const char *fld = strstr(k, "].");
+  const coning_param *tab = m->params;
+  size_t ntab = m->nparams;
+  if (fld || (strchr(k, '.') && d)) {
+    int rc = record_path(m, d, path, sec, rk, r, err);
+    if (rc) return rc;
+    /* the field: what follows the last record level */
+    const char *last = k;
+    for (size_t lv = 0; lv < r->nrec; lv++)
+      last = strchr(last, '.') + 1;
+    k = last;
+    const coning_param *q = r->rec[r->nrec - 1];
+    const coning_record_kind *kd = q->nkinds ? &q->kinds[0] : NULL;
+    if (q->tag) {
+      char full[160];
+      snprintf(full, sizeof full, "%s%.*s", sec < 0 ? "parameters." : "",
+               (int)(k - 1 - path), path);
+      const char *tv =
+          coning_node_text(coning_node_get(coning_deck_get(d, full), q->tag));
+      kd = tv ? coning_record_kind_find(q, tv) : NULL;
+    }
+    if (!kd)
+      return coning_errk(err, CONING_EINPUT, rk, "\"%s\": unknown record kind",
+                         path);
+    tab = kd->fields, ntab = kd->nfields, sec = CONING_SEC_FIELD;
+  }
   snprintf(key, sizeof key, "%s", k);
   char *br = strchr(key, '[');
   long elem = -1;
@@ -42,10 +129,9 @@ int coning_linstab_ref_find(const coning_model *m, const char *path,
   }
   const coning_param *q = NULL;
   if (sec >= 0)
-    q = coning_param_find(m->params, m->nparams, sec, key);
-  else if (!(q = coning_param_find(m->params, m->nparams, CONING_SEC_PARAM,
-                                   key)))
-    q = coning_param_find(m->params, m->nparams, CONING_SEC_INITIAL, key);
+    q = coning_param_find(tab, ntab, sec, key);
+  else if (!(q = coning_param_find(tab, ntab, CONING_SEC_PARAM, key)))
+    q = coning_param_find(tab, ntab, CONING_SEC_INITIAL, key);
   if (!q)
     return coning_errk(err, CONING_EINPUT, rk,
                        "\"%s\" is not a parameter or initial value of model "
@@ -62,7 +148,7 @@ int coning_linstab_ref_find(const coning_model *m, const char *path,
         path, m->name,
         q->type == CONING_VEC ? " (a vector: name its element, KEY[i])" : "");
   }
-  snprintf(r->label, sizeof r->label, "%s (%s)", k,
+  snprintf(r->label, sizeof r->label, "%s (%s)", k_all,
            strcmp(q->unit, "1") ? q->unit : "-");
   return CONING_OK;
 }
@@ -112,11 +198,19 @@ int coning_linstab_at(coning_linstab *w, const coning_case *c,
       return coning_errf(
           err, CONING_EINPUT, "%s = %g %s: outside the range of %s [%g, %g]",
           refs[k].path, vals[k], par->unit, par->key, par->min, par->max);
-    char *base = (char *)q + par->offset;
+    char *rb = q; /* the struct holding the field: q or a record in it */
+    for (size_t lv = 0; lv < refs[k].nrec; lv++) {
+      rb = (char *)coning_record_at(refs[k].rec[lv], rb, refs[k].rec_i[lv]);
+      if (!rb)
+        return coning_errf(
+            err, CONING_EINPUT, "%s: the deck gives no record %zu of %s",
+            refs[k].path, refs[k].rec_i[lv], refs[k].rec[lv]->key);
+    }
+    char *base = rb + par->offset;
     if (par->type == CONING_REAL) {
       *(double *)base = vals[k];
     } else {
-      const size_t cnt = *(size_t *)((char *)q + par->count_offset);
+      const size_t cnt = *(size_t *)(rb + par->count_offset);
       if (refs[k].elem >= cnt)
         return coning_errf(err, CONING_EINPUT,
                            "%s: the deck gives %zu values of %s, not element "

@@ -22,6 +22,7 @@
 #include "coning/deck.h"
 #include "spinner_impl.h"
 #include "spinner_table.h"
+#include "spinner_steady.h"
 
 typedef coning_spinner_params P;
 
@@ -1546,4 +1547,5 @@ const coning_model coning_model_spinner = {
     .phase_output = O_HPERP,
     .outputs_for = outputs_for,
     .plots_for = plots_for,
+    .steady = coning_spinner_steady,
 };
