@@ -314,7 +314,8 @@ static void test_chart(void)
   const double a = -s * td * td + c * tdd; /* (sin th)'' */
   const double xY = s * sp, xZ = -s * cp;
   const double dY = c * td * sp + s * pd * cp, dZ = -c * td * cp + s * pd * sp;
-  const double aY = a * sp + 2 * c * td * pd * cp + s * (pdd * cp - pd * pd * sp);
+  const double aY =
+      a * sp + 2 * c * td * pd * cp + s * (pdd * cp - pd * pd * sp);
   const double aZ =
       -(a * cp - 2 * c * td * pd * sp - s * (pdd * sp + pd * pd * cp));
   const double xc[5] = {xY, xZ, dY, dZ, pr};
@@ -323,8 +324,8 @@ static void test_chart(void)
   const double big = fmax(fabs(aY), fabs(aZ));
   CHECK(fabs(g[0] - dY) + fabs(g[1] - dZ) <= 1e-14, "chart rates");
   CHECK(fabs(g[2] - aY) <= 1e-12 * big && fabs(g[3] - aZ) <= 1e-12 * big,
-        "chart acceleration (%.15g, %.15g) vs Euler (%.15g, %.15g)", g[2],
-        g[3], aY, aZ);
+        "chart acceleration (%.15g, %.15g) vs Euler (%.15g, %.15g)", g[2], g[3],
+        aY, aZ);
   CHECK(g[4] == 0.0, "p' = %g", g[4]);
 }
 

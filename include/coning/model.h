@@ -206,27 +206,27 @@ typedef struct {
  * of dim), zeroes the rest (weights 1), and calls m->steady(p, ws, s,
  * err). */
 typedef struct coning_steady {
-  size_t dim;     /* capacity (set by the caller) */
-  double t0;      /* time of the steady state (0 when autonomous) */
-  double *y;      /* [dim] the full state on the steady motion at t0 */
-  size_t n;       /* coordinates of the linearisation */
-  size_t *idx;    /* [dim] idx[0..n): the state components kept (f NULL) */
-  double *x;      /* [dim] the steady point in the coordinates (f set;
-                     else the caller copies y[idx]) */
-  double *scale;  /* [dim] natural size of coordinate i (difference step,
-                     eigenvector shares): |w0| for rates, 1 rad ... */
-  double *weight; /* [dim] energy weight of coordinate i (1 unless set):
-                     its share of a mode is weight_i |v_i / scale_i|^2 */
-  int *kind;      /* [dim] coning_coord_kind of coordinate i */
-  int *group;     /* [dim] coordinates of one degree of freedom (a position
-                     and its rate) share a group id; -1: its own */
-  double period;  /* 0: an equilibrium of the coordinates (eigenvalues);
-                     > 0: periodic, of this period (Floquet, needs f NULL) */
+  size_t dim;      /* capacity (set by the caller) */
+  double t0;       /* time of the steady state (0 when autonomous) */
+  double *y;       /* [dim] the full state on the steady motion at t0 */
+  size_t n;        /* coordinates of the linearisation */
+  size_t *idx;     /* [dim] idx[0..n): the state components kept (f NULL) */
+  double *x;       /* [dim] the steady point in the coordinates (f set;
+                      else the caller copies y[idx]) */
+  double *scale;   /* [dim] natural size of coordinate i (difference step,
+                      eigenvector shares): |w0| for rates, 1 rad ... */
+  double *weight;  /* [dim] energy weight of coordinate i (1 unless set):
+                      its share of a mode is weight_i |v_i / scale_i|^2 */
+  int *kind;       /* [dim] coning_coord_kind of coordinate i */
+  int *group;      /* [dim] coordinates of one degree of freedom (a position
+                      and its rate) share a group id; -1: its own */
+  double period;   /* 0: an equilibrium of the coordinates (eigenvalues);
+                      > 0: periodic, of this period (Floquet, needs f NULL) */
   double *advance; /* [dim] what coordinate i gains over one period (2 pi
                       for a rotor angle; 0 unless set) */
-  size_t nnull;   /* right null directions: cyclic coordinates kept, the
-                     tangent of a family of steady motions */
-  double *null;   /* row k (n values) at null + k * dim */
+  size_t nnull;    /* right null directions: cyclic coordinates kept, the
+                      tangent of a family of steady motions */
+  double *null;    /* row k (n values) at null + k * dim */
   const char *null_name[CONING_STEADY_MAX_NULL];
   size_t ncons; /* conserved quantities: their gradients at the steady
                    motion are left null vectors of the Jacobian */

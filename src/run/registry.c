@@ -49,7 +49,8 @@ static const coning_analysis *const analyses[] = {
     &coning_analysis_roll_resonance,
     &coning_analysis_projectile_stability,
     &coning_analysis_trajectory,
-    NULL};
+    NULL, /* the comma keeps clang-format to one entry per line */
+};
 
 const coning_analysis *const *coning_analyses(void)
 {
