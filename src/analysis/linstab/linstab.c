@@ -451,9 +451,11 @@ static int roots(coning_linstab *w, const double *M, double T, coning_err *err)
     double re = w->wr[j], im = w->wi[j];
     if (floquet) {
       const double mod = hypot(re, im);
-      re = mod > 0 ? log(mod) / T : -INFINITY;
+      /* a reset's multiplier (zero to rounding, below): its ln|mu| is the
+       * rounding's, no rate of the motion */
+      if (!(mod > 1e-12)) continue;
+      re = log(mod) / T;
       im = atan2(im, w->wr[j]) / T;
-      if (!isfinite(re)) continue;
     }
     rad = fmax(rad, hypot(re, im));
   }
