@@ -94,7 +94,12 @@ def check_columns(d, name, bad, stats):
     path = os.path.join(d, name)
     desc_path = path + ".columns.json"
     if not os.path.exists(desc_path):
-        bad.append("%s: no %s.columns.json" % (path, name))
+        # a table written without the CSV writer and not described yet
+        # (listed in --known as NAME:*)
+        if name + ":*" in stats["known"]:
+            stats["undescribed"].add(name + ":*")
+        else:
+            bad.append("%s: no %s.columns.json" % (path, name))
         return None
     desc = strict_json(desc_path, bad)
     if desc is None:
@@ -325,7 +330,7 @@ def main(argv):
     else:
         dirs = argv[1:]
     stats = {"csv": 0, "columns": 0, "undescribed": set(), "unit_pairs": 0,
-             "nc": 0, "nc_values": 0, "xr_files": 0}
+             "nc": 0, "nc_values": 0, "xr_files": 0, "known": known or set()}
     nbad = 0
     for d in dirs:
         bad = check_dir(tool, d, stats)
