@@ -71,8 +71,8 @@ int main(int argc, char **argv)
     fig.title = "report bench: a 4-panel figure";
     fig.npanels = 4;
     for (int k = 0; k < 4; k++) {
-      fig.panel[k] = (coning_panel){.title = "series", .xlabel = "t (s)",
-                                    .ylabel = "y (1)"};
+      fig.panel[k] = (coning_panel){
+          .title = "series", .xlabel = "t (s)", .ylabel = "y (1)"};
       fig.panel[k].series[0] = (coning_series){x, y[k], NP, NULL, 0};
       fig.panel[k].nseries = 1;
     }

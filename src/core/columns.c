@@ -63,10 +63,9 @@ static void si_unit(const char *unit, char *buf, size_t len)
 }
 
 int coning__columns_write(coning_outdir *o, const char *csvname, size_t ncols,
-                          size_t ntext, char *const label[],
-                          char *const name[], char *const unit[],
-                          char *const doc[], unsigned long long nrows,
-                          coning_err *err)
+                          size_t ntext, char *const label[], char *const name[],
+                          char *const unit[], char *const doc[],
+                          unsigned long long nrows, coning_err *err)
 {
   const size_t n = ncols + ntext;
   coning_column *c = calloc(n ? n : 1, sizeof *c);
@@ -104,8 +103,7 @@ int coning_columns_write(coning_outdir *o, const char *csvname,
     cJSON_AddStringToObject(c, "name", col[i].name);
     cJSON_AddStringToObject(c, "type", text ? "text" : "number");
     cJSON_AddStringToObject(c, "unit", text ? "" : u);
-    cJSON_AddStringToObject(c, "meaning",
-                            col[i].meaning ? col[i].meaning : "");
+    cJSON_AddStringToObject(c, "meaning", col[i].meaning ? col[i].meaning : "");
     if (!text) {
       char si[256];
       double f = NAN;
