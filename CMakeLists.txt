@@ -50,32 +50,50 @@ target_include_directories(coning PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${UDUNITS2_INC})
+# PLplot and MPI are not linked into the core library (issue 13): plots
+# go through libconing_plot, which coning_plot_write() opens on first use,
+# and MPI through libconing_mpi, which the CLI opens under mpirun
+# (src/core/plugin.c). `import coning` and `coning check` map neither.
 target_link_libraries(coning PUBLIC PkgConfig::GSL PkgConfig::CJSON m
-  PRIVATE PkgConfig::YAML PkgConfig::PLPLOT PkgConfig::LAPACKE
-          PkgConfig::OPENBLAS ${UDUNITS2_LIB} OpenMP::OpenMP_C Threads::Threads)
+  PRIVATE PkgConfig::YAML PkgConfig::LAPACKE
+          PkgConfig::OPENBLAS ${UDUNITS2_LIB} OpenMP::OpenMP_C Threads::Threads
+          ${CMAKE_DL_LIBS})
 target_compile_definitions(coning PRIVATE CONING_VERSION="${PROJECT_VERSION}")
-if(CONING_WITH_MPI AND MPI_C_FOUND)
-  target_link_libraries(coning PRIVATE MPI::MPI_C)
-  target_compile_definitions(coning PRIVATE CONING_HAVE_MPI=1)
-endif()
 set_target_properties(coning PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# libconing_plot: the one file that calls PLplot (always a shared library:
+# it is opened by name, beside libconing)
+add_library(coning_plot SHARED src/plot/plot.c)
+target_include_directories(coning_plot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(coning_plot PRIVATE coning PkgConfig::PLPLOT m)
+set_target_properties(coning_plot PROPERTIES VERSION ${PROJECT_VERSION}
+                      SOVERSION 0)
+set(CONING_PLUGINS coning_plot)
+# libconing_mpi: a sweep's ranks over MPI, for the CLI under mpirun
+if(CONING_WITH_MPI AND MPI_C_FOUND)
+  add_library(coning_mpi SHARED src/mpi/mpi.c)
+  target_include_directories(coning_mpi PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(coning_mpi PRIVATE MPI::MPI_C)
+  set_target_properties(coning_mpi PROPERTIES VERSION ${PROJECT_VERSION}
+                        SOVERSION 0)
+  list(APPEND CONING_PLUGINS coning_mpi)
+endif()
 
 file(GLOB CONING_CLI_SRC CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(coning_cli ${CONING_CLI_SRC})
 set_target_properties(coning_cli PROPERTIES OUTPUT_NAME coning)
 target_link_libraries(coning_cli PRIVATE coning)
 target_include_directories(coning_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-if(CONING_WITH_MPI AND MPI_C_FOUND)
-  target_link_libraries(coning_cli PRIVATE MPI::MPI_C)
-  target_compile_definitions(coning_cli PRIVATE CONING_HAVE_MPI=1)
-endif()
+# opened at run time, built with the command
+add_dependencies(coning_cli ${CONING_PLUGINS})
 
 include(GNUInstallDirs)
 # the installed command finds the installed library wherever the prefix is
 # (cmake strips the build-tree run path on install)
 set_target_properties(coning_cli PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS coning coning_cli EXPORT coningTargets
+install(TARGETS coning coning_cli ${CONING_PLUGINS} EXPORT coningTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -90,7 +108,7 @@ file(GLOB CONING_TESTS CONFIGURE_DEPENDS tests/*_test.c)
 foreach(src ${CONING_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE coning PkgConfig::LAPACKE
+  target_link_libraries(${name} PRIVATE coning coning_plot PkgConfig::LAPACKE
                         PkgConfig::PLPLOT)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
                              ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -69,6 +69,27 @@ typedef struct {
   coning_store *store; /* immutable data derive() loaded (appendages) */
 } coning_case;
 
+/* Several processes sharing one sweep (MPI ranks: the CLI under mpirun):
+ * the collective operations the sweep needs, supplied by the caller (the
+ * CLI's libconing_mpi, src/mpi/), so that libconing links no MPI. Every
+ * rank calls each operation the same number of times, in the same order. */
+typedef struct {
+  int rank, size;
+  void *ctx;
+  /* the largest v over the ranks, on every rank */
+  int (*max)(void *ctx, int v);
+  /* rank 0's v, on every rank */
+  int (*bcast)(void *ctx, int v);
+  /* rank 0 receives every rank's text concatenated in rank order (*all
+   * malloc'ed and NUL-terminated, *alllen its length); the other ranks
+   * NULL. CONING_OK or an error code (the same on every rank). */
+  int (*gather)(void *ctx, const char *text, size_t len, char **all,
+                size_t *alllen);
+} coning_ranks;
+
+/* The time series an analysis delivers in memory (coning/timeseries.h). */
+typedef struct coning_timeseries coning_timeseries;
+
 typedef struct {
   const coning_case *c;
   coning_outdir *out;          /* NULL: results only, no files */
@@ -77,11 +98,15 @@ typedef struct {
   void *progress_ctx;
   int nthreads; /* sweeps: 0 = all cores */
   int resume;   /* sweeps: continue a killed run */
-  int mpi;      /* sweeps: split cases across MPI ranks */
+  /* sweeps: split cases across processes (NULL: this process alone) */
+  const coning_ranks *ranks;
   /* May be NULL. Non-zero (set from another thread, e.g. on SIGINT): stop
    * soon. Sweeps start no further case and return CONING_EINTR with what
    * finished journaled; other analyses run on (the CLI ends them). */
   const volatile int *cancel;
+  /* May be NULL. The run's main time series (simulate's timeseries.csv:
+   * t and the model's outputs), in SI, sample by sample, files or not. */
+  coning_timeseries *series;
 } coning_job;
 
 /* ---- sizes checked before they are used (issue 16; coning/limits.h) ---- */

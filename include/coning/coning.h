@@ -20,5 +20,6 @@
 #include "coning/sweep.h"
 #include "coning/sweep_map.h"
 #include "coning/table.h"
+#include "coning/timeseries.h"
 #include "coning/units.h"
 #endif

@@ -147,6 +147,14 @@ void coning_summary_result_text(coning_summary *s, const char *name,
 /* A named array of numbers under results. */
 void coning_summary_result_array(coning_summary *s, const char *name,
                                  const double *v, size_t n, const char *unit);
+/* The summary as JSON text, exactly as coning_summary_write() writes it
+ * (pretty-printed, numbers as cJSON prints them -- the shortest text that
+ * reads back to the same double -- and a final newline): for bindings,
+ * which then need neither cJSON nor a file. malloc'ed; free it with
+ * coning_free(). NULL: out of memory. */
+char *coning_summary_text(const coning_summary *s);
+/* Free text the library returned (coning_summary_text, the catalogue). */
+void coning_free(void *p);
 /* Write pretty-printed JSON to DIR/name through a temporary. */
 int coning_summary_write(coning_summary *s, coning_outdir *o, const char *name,
                          coning_err *err);

@@ -60,6 +60,12 @@ int coning_sweep_plan_parse(coning_sweep_plan **out, const coning_deck *d,
 void coning_sweep_plan_free(coning_sweep_plan *p);
 
 size_t coning_sweep_plan_ncases(const coning_sweep_plan *p);
+/* The plan's shape: the points of each grid/list/cases axis in deck order
+ * (the first slowest), then the Monte Carlo samples if any; their product
+ * is ncases. Writes up to max dimensions into dims and returns how many
+ * there are. */
+size_t coning_sweep_plan_shape(const coning_sweep_plan *p, size_t *dims,
+                               size_t max);
 /* Swept paths (one CSV column each), in column order. */
 size_t coning_sweep_plan_npaths(const coning_sweep_plan *p);
 const char *coning_sweep_plan_path(const coning_sweep_plan *p, size_t i);
@@ -103,6 +109,30 @@ int coning_sweep_case_deck(const coning_sweep_plan *p, const coning_deck *tmpl,
  * (udunits2 is not reentrant), is serialised. */
 int coning_sweep_run_deck(const coning_deck *d, const coning_units *u,
                           coning_summary *s, coning_err *err);
+
+/* ---- cases run by the caller (bindings: any executor) -------------------
+ * A sweep whose cases another scheduler runs (Python's concurrent.futures
+ * executors, Dask): each worker resolves and runs case k and returns its
+ * journal record; the caller collects the records and asks for the table.
+ * results.csv made so is byte for byte the one `coning run` writes, since
+ * both are made by the same code from the same records. */
+
+/* Run case k (coning_sweep_case_deck + coning_sweep_run_deck) and return
+ * its journal record as one line of JSON text (*record, malloc'ed: free it
+ * with coning_free), numbers exact; a failed case is a record too (its
+ * code and message), so the return is CONING_OK unless memory ran out.
+ * series (may be NULL) receives the case's time series. *status (may be
+ * NULL): the case's own status. Thread-safe for distinct k. */
+int coning_sweep_case_record(const coning_sweep_plan *p,
+                             const coning_deck *tmpl, const coning_units *u,
+                             size_t k, struct coning_timeseries *series,
+                             int *status, char **record, coning_err *err);
+/* results.csv (as `coning run` writes it) from the records of the n cases
+ * in case order (record texts; NULL: missing), into *csv (malloc'ed; free
+ * with coning_free). CONING_EINPUT for a malformed record. */
+int coning_sweep_results_csv(const coning_sweep_plan *p,
+                             const char *const *records, size_t n, char **csv,
+                             coning_err *err);
 
 /* ---- the `sweep` analysis --------------------------------------------- */
 /* File names in the output directory. */

@@ -16,6 +16,7 @@
 #include "coning/history.h"
 #include "coning/plot.h"
 #include "coning/rate.h"
+#include "coning/timeseries.h"
 
 typedef struct {
   coning_run_settings run;
@@ -82,6 +83,11 @@ static int sample(double t, const double y[], size_t dim, void *vc)
     x->last[i] = v;
   }
   x->nsamp++;
+  if (x->job->series &&
+      coning_timeseries_append_t(x->job->series, t, x->out, x->nout, x->err)) {
+    x->wrote_error = 1;
+    return -1;
+  }
   if (x->csv && coning_csv_row(x->csv, x->row, x->err)) {
     x->wrote_error = 1;
     return -1;
@@ -293,6 +299,8 @@ static int sim_run(coning_job *job, coning_err *err)
       }
     }
   }
+  if (job->series && (rc = coning_timeseries_begin_model(job->series, m, err)))
+    goto out;
   coning_integ_stats st;
   coning_err ierr;
   coning_err_clear(&ierr);
@@ -313,6 +321,26 @@ static int sim_run(coning_job *job, coning_err *err)
   cJSON_AddNumberToObject(js, "events", (double)st.nevents);
   cJSON_AddNumberToObject(js, "t_reached_s", st.t);
   cJSON_AddNumberToObject(js, "wall_s", st.wall_s);
+  if (irc == CONING_ENUMERIC) {
+    /* where it stopped, for a program (the Python binding's
+     * NumericalError), besides the message for a person */
+    cJSON *f =
+        cJSON_AddObjectToObject(coning_summary_json(job->summary), "failure");
+    cJSON_AddNumberToObject(f, "t_s", st.t);
+    cJSON *sv = cJSON_AddArrayToObject(f, "state");
+    cJSON *sn = cJSON_AddArrayToObject(f, "state_names");
+    for (size_t i = 0; i < dim; i++) {
+      const char *nm = m->state_name ? m->state_name(c->p, i) : NULL;
+      char tmp[32];
+      if (!nm) snprintf(tmp, sizeof tmp, "y[%zu]", i), nm = tmp;
+      cJSON_AddItemToArray(sv, cJSON_CreateNumber(y1[i]));
+      cJSON_AddItemToArray(sn, cJSON_CreateString(nm));
+    }
+    cJSON_AddStringToObject(f, "doc",
+                            "time and state (SI) the integration reached "
+                            "when it stopped; the results above are up to "
+                            "there");
+  }
   for (size_t i = 0; i < m->noutputs && x.nsamp; i++) {
     const coning_quantity *q = &m->outputs[i];
     const char *u = coning_quantity_unit(q);

@@ -3,7 +3,8 @@
  *   coning run DECK --out DIR [--set path=value]... [--quiet]
  *                   [--threads N] [--resume] [--max-output SIZE]
  *   coning check DECK [--set path=value]...
- *   coning models [NAME]      coning analyses      coning version
+ *   coning models [NAME | --brief | --json]   coning analyses [--json]
+ *   coning version
  *
  * Exit status: 0 ok, 2 bad input (the output directory untouched), 3
  * numerical failure (what was computed is kept), 4 I/O or internal error,
@@ -24,9 +25,8 @@
 #include <cjson/cJSON.h>
 #include "coning/coning.h"
 #include "coning/clock.h"
-#ifdef CONING_HAVE_MPI
-#include <mpi.h>
-#endif
+#include "core/mpi_impl.h"
+#include "core/plugin.h"
 
 static void usage(FILE *f)
 {
@@ -34,8 +34,8 @@ static void usage(FILE *f)
         "[--quiet] [--threads N] [--resume] [--max-output SIZE]\n"
         "         (--set 'path=[a, b]' sets a list)\n"
         "       coning check DECK [--set path.to.key=value]...\n"
-        "       coning models [NAME | --brief]\n"
-        "       coning analyses\n"
+        "       coning models [NAME | --brief | --json]\n"
+        "       coning analyses [--json]\n"
         "       coning version\n",
         f);
 }
@@ -123,8 +123,23 @@ static void print_table(const coning_param *t, size_t n, int section,
 /* `coning models`: every model with its parameters (units, meanings);
  * `--brief`: one line each; NAME: that model, with derived quantities and
  * outputs too. */
+/* `--json`: the catalogue as data (coning_models_json, the Python
+ * package's coning.models()) */
+static int print_json(char *text)
+{
+  if (!text) {
+    fprintf(stderr, "coning: out of memory\n");
+    return 4;
+  }
+  fputs(text, stdout);
+  putchar('\n');
+  coning_free(text);
+  return 0;
+}
+
 static int cmd_models(const char *name)
 {
+  if (name && !strcmp(name, "--json")) return print_json(coning_models_json());
   const int brief = name && !strcmp(name, "--brief");
   if (brief) name = NULL;
   for (const coning_model *const *m = coning_models(); *m; m++) {
@@ -161,8 +176,9 @@ static int cmd_models(const char *name)
   return 0;
 }
 
-static int cmd_analyses(void)
+static int cmd_analyses(const char *opt)
 {
+  if (opt) return print_json(coning_analyses_json());
   for (const coning_analysis *const *a = coning_analyses(); *a; a++) {
     printf("%s  (%s)\n  %s%s%s\n", (*a)->name, (*a)->cite ? (*a)->cite : "",
            (*a)->doc, (*a)->models ? "\n  models: " : "",
@@ -529,29 +545,14 @@ static void progress_cb(void *vp, double frac, const char *what)
   if (p->print) progress(&p->show, frac, what);
 }
 
-/* The files a case reads: its deck, and every file-name parameter. */
-static int protect_inputs(coning_outdir *o, const coning_case *c,
-                          const char *deck, coning_err *err)
-{
-  int rc = coning_outdir_protect(o, deck, err);
-  const coning_param *tabs[2] = {c->model->params, c->analysis->settings};
-  const size_t ns[2] = {c->model->nparams, c->analysis->nsettings};
-  const void *base[2] = {c->p, c->s};
-  for (int t = 0; t < 2 && !rc; t++)
-    for (size_t i = 0; i < ns[t] && !rc; i++) {
-      const coning_param *q = &tabs[t][i];
-      if (q->type != CONING_STR || !(q->flags & CONING_F_PATH)) continue;
-      rc = coning_outdir_protect(o, (const char *)base[t] + q->offset, err);
-    }
-  return rc;
-}
-
 /* ---- coning run ------------------------------------------------------------
  */
 
-static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
+static int cmd_run(cli_args *a, const coning_ranks *ranks, coning_case *c,
                    int *signo_out, coning_err *err)
 {
+  const int mpi = ranks != NULL, rank = ranks ? ranks->rank : 0,
+            size = ranks ? ranks->size : 1;
   const char *an = c->analysis->name;
   /* only the sweep analysis resumes and splits work across ranks */
   const int is_sweep = !strcmp(an, "sweep");
@@ -590,18 +591,15 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
     goto done;
   }
   coning_outdir_set_limit(out, limit);
-  if ((rc = protect_inputs(out, c, a->deck, err))) goto done;
+  if ((rc = coning_case_protect_inputs(out, c, err))) goto done;
   /* all input checked: only now is the directory touched */
   if (rank == 0) rc = coning_outdir_begin(out, err);
-#ifdef CONING_HAVE_MPI
   if (mpi) { /* every rank stops if rank 0 could not take the directory */
-    int any = rc;
-    MPI_Bcast(&any, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    const int any = ranks->bcast(ranks->ctx, rc);
     if (any && !rc)
       rc = coning_errf(err, any, "%s: rank 0 could not take the directory",
                        a->outdir);
   }
-#endif
   if (rc) goto done;
   coning_summary_case(sum, c);
 
@@ -628,7 +626,7 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
                     .progress_ctx = &pb,
                     .nthreads = a->threads,
                     .resume = a->resume,
-                    .mpi = mpi,
+                    .ranks = ranks,
                     .cancel = &w.cancel};
   const double t0 = coning_clock();
   rc = coning_job_run(&job, err);
@@ -695,11 +693,14 @@ int main(int argc, char **argv)
   const int info = !strcmp(cmd, "version") || !strcmp(cmd, "--version") ||
                    !strcmp(cmd, "help") || !strcmp(cmd, "--help") ||
                    !strcmp(cmd, "-h") || !strcmp(cmd, "analyses");
-  /* models takes one NAME or --brief; the others nothing: anything more is
-   * refused, not ignored */
-  const int nmax = !strcmp(cmd, "models") ? 1 : info ? 0 : argc;
-  if (argc - 2 > nmax || (nmax == 1 && argc == 3 && argv[2][0] == '-' &&
-                          strcmp(argv[2], "--brief"))) {
+  /* models takes one NAME, --brief or --json; analyses --json; the others
+   * nothing: anything more is refused, not ignored */
+  const int models = !strcmp(cmd, "models"), an = !strcmp(cmd, "analyses");
+  const int nmax = models || an ? 1 : info ? 0 : argc;
+  if (argc - 2 > nmax ||
+      (nmax == 1 && argc == 3 && argv[2][0] == '-' &&
+       strcmp(argv[2], "--json") && (an || strcmp(argv[2], "--brief"))) ||
+      (an && argc == 3 && strcmp(argv[2], "--json"))) {
     fprintf(stderr, "coning: %s: unexpected argument \"%s\"\n", cmd,
             argv[2 + (argc - 2 > nmax ? nmax : 0)]);
     usage(stderr);
@@ -714,7 +715,7 @@ int main(int argc, char **argv)
     return 0;
   }
   if (!strcmp(cmd, "models")) return cmd_models(argc > 2 ? argv[2] : NULL);
-  if (!strcmp(cmd, "analyses")) return cmd_analyses();
+  if (!strcmp(cmd, "analyses")) return cmd_analyses(argc > 2 ? argv[2] : NULL);
   if (strcmp(cmd, "run") && strcmp(cmd, "check")) {
     fprintf(stderr, "coning: unknown command \"%s\"\n", cmd);
     usage(stderr);
@@ -730,17 +731,26 @@ int main(int argc, char **argv)
     free(a.sets);
     return urc;
   }
-  int rank = 0, size = 1, mpi = 0;
-#ifdef CONING_HAVE_MPI
-  if (getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE")) {
-    MPI_Init(&argc, &argv);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-    mpi = 1;
-  }
-#endif
   coning_err err;
   coning_err_clear(&err);
+  /* MPI only under mpirun, from libconing_mpi: a plain run or check maps
+   * no libmpi (start-up time, issue 15) */
+  coning_ranks ranks_mpi, *ranks = NULL;
+  coning_mpi_stop_fn mpi_stop = NULL;
+  if (getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE")) {
+    void *start = NULL, *stop = NULL;
+    if (!coning_plugin_symbol(CONING_MPI_LIBRARY, "coning_mpi_start", &start,
+                              &err) &&
+        !coning_plugin_symbol(CONING_MPI_LIBRARY, "coning_mpi_stop", &stop,
+                              &err)) {
+      if (((coning_mpi_start_fn)start)(&argc, &argv, &ranks_mpi) == 0) {
+        ranks = &ranks_mpi;
+        mpi_stop = (coning_mpi_stop_fn)stop;
+      }
+    }
+    coning_err_clear(&err); /* without MPI: the sweep refuses (sweep.c) */
+  }
+  const int rank = ranks ? ranks->rank : 0;
   coning_units *u = NULL;
   coning_deck *d = NULL;
   coning_case c;
@@ -768,7 +778,7 @@ int main(int argc, char **argv)
     printf("ok\n");
     goto finish;
   }
-  rc = cmd_run(&a, mpi, rank, size, &c, &signo, &err);
+  rc = cmd_run(&a, ranks, &c, &signo, &err);
 
 finish:
   if (rc && (rank == 0 || rc != CONING_EINTR))
@@ -777,9 +787,7 @@ finish:
   coning_deck_free(d);
   coning_units_free(u);
   free(a.sets);
-#ifdef CONING_HAVE_MPI
-  if (mpi) MPI_Finalize();
-#endif
+  if (mpi_stop) mpi_stop();
   if (rc == CONING_EINTR && signo) return 128 + signo;
   return coning_err_exit_status(rc);
 }

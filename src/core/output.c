@@ -426,18 +426,37 @@ void coning_summary_result_array(coning_summary *s, const char *name,
   cJSON_AddItemToObject(r, name, o);
 }
 
+char *coning_summary_text(const coning_summary *s)
+{
+  char *text = cJSON_Print(s->root);
+  if (!text) return NULL;
+  const size_t n = strlen(text);
+  char *t = malloc(n + 2);
+  if (t) {
+    memcpy(t, text, n);
+    t[n] = '\n';
+    t[n + 1] = '\0';
+  }
+  cJSON_free(text);
+  return t;
+}
+
+void coning_free(void *p)
+{
+  free(p);
+}
+
 int coning_summary_write(coning_summary *s, coning_outdir *o, const char *name,
                          coning_err *err)
 {
-  char *text = cJSON_Print(s->root);
+  char *text = coning_summary_text(s);
   if (!text) return coning_errf(err, CONING_ENOMEM, "summary: out of memory");
   coning_outfile *f;
   int rc = coning_outfile_open(o, name, &f, err);
   if (!rc) {
     fputs(text, coning_outfile_stream(f));
-    fputc('\n', coning_outfile_stream(f));
     rc = coning_outfile_commit(f, err);
   }
-  cJSON_free(text);
+  free(text);
   return rc;
 }

@@ -12,9 +12,10 @@
  * order at the end, identical for any thread count, rank count or number of
  * interruptions. A failed case is a row with its error; the sweep goes on.
  *
- * Under MPI (job->mpi, library built with CONING_HAVE_MPI) case k belongs
- * to rank k mod size; each rank journals to sweep_journal.<rank>.jsonl and
- * rank 0 gathers the records and writes the one results.csv. */
+ * Across processes (job->ranks: MPI ranks, whose operations the CLI's
+ * libconing_mpi supplies; the library links no MPI) case k belongs to rank
+ * k mod size; each rank journals to sweep_journal.<rank>.jsonl and rank 0
+ * gathers the records and writes the one results.csv. */
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
@@ -26,17 +27,15 @@
 #include <cjson/cJSON.h>
 #include <omp.h>
 
-#ifdef CONING_HAVE_MPI
-#include <mpi.h>
-#endif
-
 #include "coning/plot.h"
 #include "coning/sweep.h"
+#include "coning/timeseries.h"
 
 /* ---- one case ------------------------------------------------------------ */
 
-int coning_sweep_run_deck(const coning_deck *d, const coning_units *u,
-                          coning_summary *s, coning_err *err)
+static int run_deck(const coning_deck *d, const coning_units *u,
+                    coning_summary *s, coning_timeseries *series,
+                    coning_err *err)
 {
   coning_case c;
   memset(&c, 0, sizeof c);
@@ -50,9 +49,16 @@ int coning_sweep_run_deck(const coning_deck *d, const coning_units *u,
   job.out = NULL;
   job.summary = s;
   job.nthreads = 1; /* parallelism is over cases */
+  job.series = series;
   rc = coning_job_run(&job, err);
   coning_case_release(&c);
   return rc;
+}
+
+int coning_sweep_run_deck(const coning_deck *d, const coning_units *u,
+                          coning_summary *s, coning_err *err)
+{
+  return run_deck(d, u, s, NULL, err);
 }
 
 typedef struct {
@@ -67,6 +73,7 @@ typedef struct {
   FILE *journal;
   char journal_path[4096];
   int rank, size;
+  const coning_ranks *ranks; /* NULL when size is 1 */
 } sweep_ctx;
 
 /* Is name among want (NULL: keep everything)? */
@@ -245,14 +252,11 @@ static int journal_open(sweep_ctx *x, unsigned long long hash, coning_err *err)
     }
     if (dir) closedir(dir);
   }
-#ifdef CONING_HAVE_MPI
   if (x->size > 1) { /* every rank has read (or failed) before any change */
-    int any = rc, all = 0;
-    MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    const int all = x->ranks->max(x->ranks->ctx, rc);
     if (all && !rc)
       rc = coning_errf(err, all, "sweep: another rank refused the journal");
   }
-#endif
   if (rc) return rc;
   if (x->rank == 0) {
     /* the journals are the run's own files in place (coning_outdir_direct:
@@ -279,13 +283,10 @@ static int journal_open(sweep_ctx *x, unsigned long long hash, coning_err *err)
       rc = coning_outdir_direct(o, nm, x->job->resume, p, sizeof p, err);
     }
   }
-#ifdef CONING_HAVE_MPI
   if (x->size > 1) { /* all set aside before any rank writes */
-    int any = rc, all = 0;
-    MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    const int all = x->ranks->max(x->ranks->ctx, rc);
     if (all && !rc) rc = coning_errf(err, all, "sweep: rank 0 failed");
   }
-#endif
   if (rc) return rc;
   if (x->job->resume && own_end > 0) {
     /* keep the good lines, cut a torn one, append */
@@ -309,10 +310,9 @@ static int journal_open(sweep_ctx *x, unsigned long long hash, coning_err *err)
   return CONING_OK;
 }
 
-/* ---- MPI gather ------------------------------------------------------------
+/* ---- gathering the ranks' records ---------------------------------------
  */
 
-#ifdef CONING_HAVE_MPI
 static int gather_records(sweep_ctx *x, coning_err *err)
 {
   /* each rank's freshly computed records, one JSON line each */
@@ -343,27 +343,13 @@ static int gather_records(sweep_ctx *x, coning_err *err)
                        "sweep: rank %d has over 2 GB of results to gather",
                        x->rank);
   }
-  int mylen = (int)len, *lens = NULL, *displs = NULL;
   char *all = NULL;
-  long total = 0;
-  if (x->rank == 0) {
-    lens = calloc((size_t)x->size, sizeof *lens);
-    displs = calloc((size_t)x->size, sizeof *displs);
-  }
-  MPI_Gather(&mylen, 1, MPI_INT, lens, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (x->rank == 0) {
-    for (int r = 0; r < x->size; r++) {
-      displs[r] = (int)total;
-      total += lens[r];
-    }
-    all = malloc((size_t)total + 1);
-  }
-  MPI_Gatherv(buf, mylen, MPI_CHAR, all, lens, displs, MPI_CHAR, 0,
-              MPI_COMM_WORLD);
+  size_t total = 0;
+  int rc = x->ranks->gather(x->ranks->ctx, buf ? buf : "", len, &all, &total);
   free(buf);
-  int rc = CONING_OK;
-  if (x->rank == 0) {
-    all[total] = '\0';
+  if (rc)
+    return coning_errf(err, rc, "sweep: gathering the ranks' records failed");
+  if (x->rank == 0 && all) {
     for (char *p = all, *e; p && *p; p = e ? e + 1 : NULL) {
       e = strchr(p, '\n');
       cJSON *o = cJSON_ParseWithLength(p, e ? (size_t)(e - p) : strlen(p));
@@ -382,12 +368,8 @@ static int gather_records(sweep_ctx *x, coning_err *err)
     }
   }
   free(all);
-  free(lens);
-  free(displs);
-  MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  return rc;
+  return x->ranks->bcast(x->ranks->ctx, rc);
 }
-#endif
 
 /* ---- results.csv ------------------------------------------------------------
  */
@@ -508,13 +490,9 @@ static double record_value(const cJSON *rec, const char *name)
   return cJSON_IsNumber(v) ? v->valuedouble : NAN;
 }
 
-static int write_results(sweep_ctx *x, column *cols, size_t ncols,
-                         coning_err *err)
+static void write_table(FILE *f, const sweep_ctx *x, const column *cols,
+                        size_t ncols)
 {
-  coning_outfile *of = NULL;
-  int rc = coning_outfile_open(x->job->out, CONING_SWEEP_RESULTS, &of, err);
-  if (rc) return rc;
-  FILE *f = coning_outfile_stream(of);
   char lab[512], buf[512];
   fputs("case", f);
   size_t np = coning_sweep_plan_npaths(x->plan);
@@ -568,12 +546,116 @@ static int write_results(sweep_ctx *x, column *cols, size_t ncols,
     }
     fputc('\n', f);
   }
+}
+
+static int write_results(sweep_ctx *x, column *cols, size_t ncols,
+                         coning_err *err)
+{
+  coning_outfile *of = NULL;
+  int rc = coning_outfile_open(x->job->out, CONING_SWEEP_RESULTS, &of, err);
+  if (rc) return rc;
+  FILE *f = coning_outfile_stream(of);
+  write_table(f, x, cols, ncols);
   if (ferror(f)) {
     coning_outfile_discard(of);
     return coning_errf(err, CONING_EIO, "sweep: writing %s failed",
                        CONING_SWEEP_RESULTS);
   }
   return coning_outfile_commit(of, err);
+}
+
+static void free_columns(column *cols, size_t ncols)
+{
+  for (size_t j = 0; j < ncols; j++) {
+    free(cols[j].name);
+    free(cols[j].unit);
+  }
+  free(cols);
+}
+
+/* ---- cases run by the caller (coning/sweep.h) ---------------------------- */
+
+int coning_sweep_case_record(const coning_sweep_plan *p,
+                             const coning_deck *tmpl, const coning_units *u,
+                             size_t k, coning_timeseries *series, int *status,
+                             char **record, coning_err *err)
+{
+  coning_deck *cd = NULL;
+  coning_summary *s = NULL;
+  coning_err ce;
+  coning_err_clear(&ce);
+  *record = NULL;
+  int rc = coning_sweep_case_deck(p, tmpl, k, &cd, &ce);
+  if (rc == CONING_OK) {
+    if (!(s = coning_summary_alloc()))
+      rc = coning_errf(&ce, CONING_ENOMEM, "sweep: out of memory");
+    else
+      rc = run_deck(cd, u, s, series, &ce);
+  }
+  if (status) *status = rc;
+  cJSON *r = make_record(k, rc, &ce, s, coning_sweep_plan_results(p));
+  coning_summary_free(s);
+  coning_deck_free(cd);
+  char *t = r ? coning_sweep_journal_text(r) : NULL;
+  cJSON_Delete(r);
+  if (t) *record = strdup(t);
+  cJSON_free(t);
+  if (!*record) return coning_errf(err, CONING_ENOMEM, "sweep: out of memory");
+  return CONING_OK;
+}
+
+int coning_sweep_results_csv(const coning_sweep_plan *p,
+                             const char *const *records, size_t n, char **csv,
+                             coning_err *err)
+{
+  sweep_ctx x;
+  memset(&x, 0, sizeof x);
+  *csv = NULL;
+  x.plan = (coning_sweep_plan *)p; /* read only here */
+  x.n = n;
+  if (n != coning_sweep_plan_ncases(p))
+    return coning_errf(err, CONING_EINPUT,
+                       "sweep: %zu records for a plan of %zu cases", n,
+                       coning_sweep_plan_ncases(p));
+  if (!(x.rec = calloc(n ? n : 1, sizeof *x.rec)))
+    return coning_errf(err, CONING_ENOMEM, "sweep: out of memory");
+  int rc = CONING_OK;
+  for (size_t k = 0; k < n && !rc; k++) {
+    if (!records[k]) continue;
+    x.rec[k] = cJSON_Parse(records[k]);
+    const char *why = coning_sweep_record_problem(x.rec[k], n);
+    const cJSON *kc =
+        x.rec[k] ? cJSON_GetObjectItemCaseSensitive(x.rec[k], "case") : NULL;
+    if (!why && (size_t)kc->valuedouble != k) why = "not the case of its slot";
+    if (why)
+      rc = coning_errf(err, CONING_EINPUT, "sweep: record %zu: %s", k, why);
+  }
+  column *cols = NULL;
+  size_t ncols = 0;
+  char *text = NULL;
+  size_t len = 0;
+  if (!rc && collect_columns(&x, &cols, &ncols))
+    rc = coning_errf(err, CONING_ENOMEM, "sweep: out of memory");
+  if (!rc) {
+    FILE *f = open_memstream(&text, &len);
+    if (!f) {
+      rc = coning_errf(err, CONING_ENOMEM, "sweep: out of memory");
+    } else {
+      write_table(f, &x, cols, ncols);
+      if (fclose(f) != 0 || !text)
+        rc = coning_errf(err, CONING_ENOMEM, "sweep: out of memory");
+    }
+  }
+  free_columns(cols, ncols);
+  for (size_t k = 0; k < n; k++)
+    cJSON_Delete(x.rec[k]);
+  free(x.rec);
+  if (rc) {
+    free(text);
+    return rc;
+  }
+  *csv = text;
+  return CONING_OK;
 }
 
 /* One numeric axis and no Monte Carlo: plot the first results against it. */
@@ -682,20 +764,15 @@ static int run(coning_job *job, coning_err *err)
   x.job = job;
   x.deck = job->c->deck;
   x.size = 1;
-#ifdef CONING_HAVE_MPI
-  if (job->mpi) {
-    int init = 0;
-    MPI_Initialized(&init);
-    if (init) {
-      MPI_Comm_rank(MPI_COMM_WORLD, &x.rank);
-      MPI_Comm_size(MPI_COMM_WORLD, &x.size);
-    }
-  }
-#else
-  /* built without MPI but started by mpirun (OpenMPI, or a PMI launcher):
-   * every rank would run the whole sweep into the same DIR and interleave
-   * one journal. Refuse before anything is written. */
-  {
+  if (job->ranks && job->ranks->size > 1) {
+    x.ranks = job->ranks;
+    x.rank = job->ranks->rank;
+    x.size = job->ranks->size;
+  } else {
+    /* started by mpirun (OpenMPI, or a PMI launcher) without ranks (coning
+     * built without MPI, or a library caller): every rank would run the
+     * whole sweep into the same DIR and interleave one journal. Refuse
+     * before anything is written. */
     const char *ws = getenv("OMPI_COMM_WORLD_SIZE");
     if (!ws) ws = getenv("PMI_SIZE");
     if (job->out && ws && atoi(ws) > 1)
@@ -707,7 +784,6 @@ static int run(coning_job *job, coning_err *err)
                          "without mpirun",
                          atoi(ws));
   }
-#endif
   const double t0 = omp_get_wtime();
   int rc = coning_sweep_plan_parse(&x.plan, x.deck, job->c->units, err);
   if (rc) return rc;
@@ -772,16 +848,13 @@ static int run(coning_job *job, coning_err *err)
     fclose(x.journal);
     x.journal = NULL;
   }
-#ifdef CONING_HAVE_MPI
   if (x.size > 1) {
-    int any = rc, all = 0;
-    MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    const int all = x.ranks->max(x.ranks->ctx, rc);
     if (all && !rc)
       rc = coning_errf(err, CONING_EIO, "sweep: another rank failed");
     if (rc) goto done;
     if ((rc = gather_records(&x, err))) goto done;
   }
-#endif
   if (rc == CONING_EINTR) { /* what finished is journaled: counts only */
     size_t nj = 0;
     for (size_t k = 0; k < x.n; k++)

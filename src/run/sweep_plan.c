@@ -782,6 +782,18 @@ size_t coning_sweep_plan_ncases(const coning_sweep_plan *p)
 {
   return p->ncases;
 }
+size_t coning_sweep_plan_shape(const coning_sweep_plan *p, size_t *dims,
+                               size_t max)
+{
+  size_t k = 0;
+  for (size_t a = 0; a < p->nax; a++, k++)
+    if (k < max) dims[k] = p->ax[a].n;
+  if (p->samples > 1 || p->nrandom > 0) {
+    if (k < max) dims[k] = p->samples;
+    k++;
+  }
+  return k;
+}
 size_t coning_sweep_plan_npaths(const coning_sweep_plan *p)
 {
   return p->npaths;

@@ -18,7 +18,13 @@ fail() { echo "sweep_mpi: FAIL: $*"; exit 1; }
 sed -e 's/t_end: "20 min"/t_end: "4 min"/' \
     -e 's/n: 5, scale: log/n: 7, scale: log/' \
     "$SRC/examples/aec/sweep.yaml" > "$W/deck.yaml" || exit 1
-if ! ldd "$CONING" 2>/dev/null | grep -q 'libmpi'; then
+# MPI lives in libconing_mpi, beside libconing, which the CLI opens only
+# under mpirun (issues 13, 15): neither the command nor the core library
+# links libmpi (or PLplot, opened on the first plot)
+if ldd "$CONING" "$BUILD"/libconing.so.0 2>/dev/null | grep -q 'libmpi\|libplplot'; then
+  fail "coning or libconing links libmpi or libplplot"
+fi
+if [ ! -f "$BUILD/libconing_mpi.so.0" ]; then
   # built without MPI: under mpirun every rank would run the whole sweep
   # into one directory, so the sweep must refuse (exit 2, input error)
   OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe --allow-run-as-root \
