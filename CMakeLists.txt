@@ -133,6 +133,54 @@ if(CONING_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# ---- the Python package (python/, issue 13) --------------------------------
+# cffi in API mode, compiled against include/coning for Debian's
+# /usr/bin/python3 (the python3 first on PATH may lack python3-cffi) into
+# BUILD/python/coning; PYTHONPATH=BUILD/python imports it. Every
+# python/tests/test_*.py is one ctest. Not with the sanitizers (the ASan
+# runtime must come first in a process, and python3 is not built with it).
+option(CONING_PYTHON "Build the Python package (python/)" ON)
+set(CONING_PYTHON_EXE /usr/bin/python3 CACHE FILEPATH
+    "Python that builds and tests the package (Debian's, with python3-cffi)")
+if(CONING_PYTHON AND NOT CONING_SANITIZE AND NOT CONING_FUZZ
+   AND BUILD_SHARED_LIBS)
+  execute_process(COMMAND ${CONING_PYTHON_EXE} -c "import cffi, numpy, pandas"
+                  RESULT_VARIABLE CONING_PY_RC OUTPUT_QUIET ERROR_QUIET)
+  if(CONING_PY_RC EQUAL 0)
+    file(GLOB CONING_PY_SRC CONFIGURE_DEPENDS python/coning/*.py)
+    file(GLOB CONING_PUBLIC_H CONFIGURE_DEPENDS include/coning/*.h)
+    set(CONING_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+    set(CONING_PY_STAMP ${CONING_PY_DIR}/coning/.built)
+    add_custom_command(OUTPUT ${CONING_PY_STAMP}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CONING_PY_DIR}/coning
+      COMMAND ${CMAKE_COMMAND} -E env
+              CONING_INCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include
+              CONING_LIBRARY_DIR=$<TARGET_FILE_DIR:coning>
+              ${CONING_PYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/python/coning_build.py
+              ${CONING_PY_DIR} > ${CONING_PY_DIR}/build.log
+      COMMAND ${CMAKE_COMMAND} -E copy ${CONING_PY_SRC} ${CONING_PY_DIR}/coning/
+      COMMAND ${CMAKE_COMMAND} -E touch ${CONING_PY_STAMP}
+      DEPENDS coning python/coning_build.py ${CONING_PY_SRC} ${CONING_PUBLIC_H}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+      COMMENT "Building the Python package (cffi) in ${CONING_PY_DIR}")
+    add_custom_target(python ALL DEPENDS ${CONING_PY_STAMP})
+    add_dependencies(python ${CONING_PLUGINS} coning_cli)
+    file(GLOB CONING_PY_TESTS CONFIGURE_DEPENDS python/tests/test_*.py)
+    foreach(src ${CONING_PY_TESTS})
+      get_filename_component(name ${src} NAME_WE)
+      add_test(NAME python_${name}
+               COMMAND ${CONING_PYTHON_EXE} -m pytest -q -p no:cacheprovider
+                       ${src}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+      set_tests_properties(python_${name} PROPERTIES TIMEOUT 900
+        ENVIRONMENT "PYTHONPATH=${CONING_PY_DIR};CONING_CLI=$<TARGET_FILE:coning_cli>;CONING_BINARY_DIR=${CMAKE_CURRENT_BINARY_DIR};OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
+    endforeach()
+  else()
+    message(WARNING "coning: no Python package: ${CONING_PYTHON_EXE} lacks "
+                    "cffi, numpy or pandas (scripts/install-deps.sh)")
+  endif()
+endif()
+
 file(GLOB CONING_BENCH CONFIGURE_DEPENDS bench/*_bench.c)
 foreach(src ${CONING_BENCH})
   get_filename_component(name ${src} NAME_WE)

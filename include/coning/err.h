@@ -94,7 +94,10 @@ int coning_err_exit_status(int code);
 const char *coning_version(void);
 
 /* Call once at process start, before any threads: turns off GSL's aborting
- * error handler, so that every GSL status reaches the caller. */
+ * error handler, so that every GSL status reaches the caller, and holds
+ * OpenBLAS to one thread (coning_linalg_single_thread: results that do not
+ * depend on the core count; note that this is process-wide, numpy's BLAS
+ * included where it is the same OpenBLAS). */
 void coning_init(void);
 
 #ifdef __cplusplus

@@ -160,6 +160,8 @@ static coning_node *convert(yaml_document_t *doc, yaml_node_t *y,
           coning_errf(err, CONING_EINPUT,
                       "%s:%d:%d: %s: duplicate key (first at line %d)", file,
                       k->line, k->col, k->text, n->keys[i]->line);
+          coning_err_set_where(err, file, k->line, k->col);
+          coning_err_set_key(err, k->text);
           node_free(k);
           node_free(n);
           return NULL;
@@ -180,6 +182,7 @@ static coning_node *convert(yaml_document_t *doc, yaml_node_t *y,
     return n;
   default:
     coning_errf(err, CONING_EINPUT, "%s:%d:%d: empty node", file, line, col);
+    coning_err_set_where(err, file, line, col);
     return NULL;
   }
 nomem:
@@ -191,11 +194,14 @@ nomem:
 static int malformed(const yaml_parser_t *parser, const char *name,
                      coning_err *err)
 {
-  return coning_errf(
+  coning_errf(
       err, CONING_EINPUT, "%s:%d:%d: malformed YAML: %s%s%s", name,
       (int)parser->problem_mark.line + 1, (int)parser->problem_mark.column + 1,
       parser->problem ? parser->problem : "syntax error",
       parser->context ? " " : "", parser->context ? parser->context : "");
+  coning_err_set_where(err, name, (int)parser->problem_mark.line + 1,
+                       (int)parser->problem_mark.column + 1);
+  return CONING_EINPUT;
 }
 
 /* The event pre-pass: what a deck may hold is checked on libyaml's event
@@ -403,12 +409,15 @@ int coning_deck_parse(coning_deck **out, const char *name, const char *text,
                      "%s:1:1: empty deck (expected a mapping with model:, "
                      "parameters:, analysis: ...)",
                      name);
+    coning_err_set_where(err, name, 1, 1);
   } else if (root->type != YAML_MAPPING_NODE) {
     rc = coning_errf(err, CONING_EINPUT,
                      "%s:%d:%d: expected a mapping of sections (model:, "
                      "parameters:, ...) at the top of the deck",
                      name, (int)root->start_mark.line + 1,
                      (int)root->start_mark.column + 1);
+    coning_err_set_where(err, name, (int)root->start_mark.line + 1,
+                         (int)root->start_mark.column + 1);
   } else if (!(d->root = convert(&doc, root, name, 0, err))) {
     rc = err ? err->code : CONING_EINPUT;
   }

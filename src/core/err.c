@@ -4,6 +4,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "coning/err.h"
+#include "coning/linalg.h"
 
 #ifndef CONING_VERSION
 #define CONING_VERSION "0.0.0"
@@ -154,4 +155,10 @@ void coning_init(void)
   /* GSL's default handler aborts; "the recommended behavior for production
    * programs" is to turn it off and check every status. */
   gsl_set_error_handler_off();
+  /* One OpenBLAS thread: the library's eigenproblems are small and its
+   * parallelism is over cases (sweeps, maps), and OpenBLAS's threaded
+   * kernels change the last digits with the thread count -- a result
+   * then depended on the machine's cores and on whether a sweep had run
+   * before in the same process (the Python package). */
+  coning_linalg_single_thread();
 }

@@ -105,6 +105,20 @@ static int derive_failed(const coning_case *c, coning_err *err)
                      "the model cannot be set up from these inputs (%s)", was);
 }
 
+/* The structured fields of an error about node n of d (key: its dotted
+ * path), the message already written: for programs (the Python binding's
+ * exception attributes). Returns err's code. */
+static int located(coning_err *err, const coning_deck *d, const coning_node *n,
+                   const char *key)
+{
+  if (err && n) {
+    coning_err_set_where(err, coning_deck_file(d), coning_node_line(n),
+                         coning_node_col(n));
+    if (key) coning_err_set_key(err, key);
+  }
+  return err ? err->code : CONING_EINPUT;
+}
+
 int coning_case_setup(coning_case *c, const coning_deck *d,
                       const coning_units *u, coning_err *err)
 {
@@ -121,18 +135,20 @@ int coning_case_setup(coning_case *c, const coning_deck *d,
   const coning_node *fmt = coning_node_get(root, "format");
   if (fmt && !coning_node_get(root, "model")) {
     const char *f = coning_node_text(fmt);
-    if (f && !strcmp(f, "coning-appendage-1"))
-      return coning_errf(
+    if (f && !strcmp(f, "coning-appendage-1")) {
+      coning_errf(
           err, CONING_EINPUT,
           "%s: format: this is appendage modal data (coning-appendage-1), not "
           "a run deck: name the file in a deck (parameters.appendage of "
           "flexible_dualspin or flex_appendage; docs/appendage-format.md)",
           coning_node_where(d, fmt, at, sizeof at));
-    return coning_errf(err, CONING_EINPUT,
-                       "%s: format: this is a data file (format %s), not a run "
-                       "deck (a deck names its model: see `coning models`)",
-                       coning_node_where(d, fmt, at, sizeof at),
-                       f ? f : "not a name");
+      return located(err, d, fmt, "format");
+    }
+    coning_errf(err, CONING_EINPUT,
+                "%s: format: this is a data file (format %s), not a run "
+                "deck (a deck names its model: see `coning models`)",
+                coning_node_where(d, fmt, at, sizeof at), f ? f : "not a name");
+    return located(err, d, fmt, "format");
   }
   if ((rc = scalar_key(d, "model", "a model name (see `coning models`)", &mname,
                        err)))
@@ -145,11 +161,13 @@ int coning_case_setup(coning_case *c, const coning_deck *d,
       names[k++] = (*m)->name;
     names[k] = NULL;
     const char *near = coning_nearest(mname, names);
-    return coning_errf(
+    coning_errf(
         err, CONING_EINPUT, "%s: model: unknown model \"%s\"%s%s%s",
         coning_node_where(d, coning_node_get(root, "model"), at, sizeof at),
         mname, near ? " (did you mean \"" : " (see `coning models`)",
         near ? near : "", near ? "\"?)" : "");
+    coning_err_set_expected(err, "a model name (see `coning models`)");
+    return located(err, d, coning_node_get(root, "model"), "model");
   }
   if (coning_node_get(root, "analysis") &&
       (rc = scalar_key(d, "analysis", "an analysis name", &aname, err)))
@@ -163,18 +181,22 @@ int coning_case_setup(coning_case *c, const coning_deck *d,
       names[k++] = (*a)->name;
     names[k] = NULL;
     const char *near = coning_nearest(aname, names);
-    return coning_errf(
+    coning_errf(
         err, CONING_EINPUT, "%s: analysis: unknown analysis \"%s\"%s%s%s",
         coning_node_where(d, coning_node_get(root, "analysis"), at, sizeof at),
         aname, near ? " (did you mean \"" : "", near ? near : "",
         near ? "\"?)" : "");
+    coning_err_set_expected(err, "an analysis name (see `coning analyses`)");
+    return located(err, d, coning_node_get(root, "analysis"), "analysis");
   }
-  if (c->analysis->models && !in_list(c->analysis->models, c->model->name))
-    return coning_errf(
+  if (c->analysis->models && !in_list(c->analysis->models, c->model->name)) {
+    coning_errf(
         err, CONING_EINPUT,
         "%s: analysis: \"%s\" applies to models %s, not \"%s\"",
         coning_node_where(d, coning_node_get(root, "analysis"), at, sizeof at),
         aname, c->analysis->models, c->model->name);
+    return located(err, d, coning_node_get(root, "analysis"), "analysis");
+  }
 
   /* unknown top-level sections */
   for (size_t i = 0; i < coning_node_size(root); i++) {
@@ -204,11 +226,13 @@ int coning_case_setup(coning_case *c, const coning_deck *d,
                                : ", ",
                  names[j]);
       const char *near = coning_nearest(k, names);
-      return coning_errf(
+      coning_errf(
           err, CONING_EINPUT, "%s: %s: unknown section (%s%s%sexpected %s)",
           coning_node_where(d, coning_node_keynode(root, i), at, sizeof at), k,
           near ? "did you mean \"" : "", near ? near : "", near ? "\"? " : "",
           list);
+      coning_err_set_expected(err, "one of %s", list);
+      return located(err, d, coning_node_keynode(root, i), k);
     }
   }
 

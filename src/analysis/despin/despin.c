@@ -222,7 +222,10 @@ static int sample(double t, const double y[], size_t dim, void *vc)
                    coning_despin_Lambda_phi(p->A, p->B, p->C, c, pa);
   double Cs, K, L1v = c, L3v = sin(th) * cos(o[CONING_DESPIN_O_Y1]);
   double yb[4];
-  if (x->s->mode == MODE_FIG9 && x->r->h &&
+  /* the results come from the same variables whether or not a history is
+   * kept for the plots (a run without files, a sweep case, the Python
+   * package: the same C* slope as `coning run`) */
+  if (x->s->mode == MODE_FIG9 &&
       coning_despin_to_averaged(p, ye, yb) == CONING_OK) {
     /* Fig. 9 is drawn in the averaged variables: (33) inverted */
     const double L1b = yb[CONING_DESPIN_AVG_L1];
@@ -230,7 +233,7 @@ static int sample(double t, const double y[], size_t dim, void *vc)
     L3v = sqrt(fmax(0.0, 1.0 - L1b * L1b)) * cos(yb[CONING_DESPIN_AVG_Y1]);
     integrals(p, L1b, yb[CONING_DESPIN_AVG_X2], yb[CONING_DESPIN_AVG_Y1], &Cs,
               &K);
-  } else if (x->s->mode == MODE_FIG9 && x->r->h) {
+  } else if (x->s->mode == MODE_FIG9) {
     L1v = L3v = NAN; /* not invertible here (theta near 0): no point */
     integrals(p, c, pa, o[CONING_DESPIN_O_Y1], &Cs, &K);
   } else {

@@ -1,0 +1,74 @@
+"""Every example deck run through coning.run gives the summary the CLI
+writes, to the last printed digit (issue 13): the same leaves golden.py
+compares (wall-clock times, the version, the deck path and docs left
+out). The CLI runs in a subprocess while the package runs the same deck
+in this process, so the two share the machine's two cores.
+
+Where the run has a time series in memory, it is checked against the
+CLI's timeseries.csv too: same rows, and each column in SI times the
+model's display scale equal to the CSV's value to its 10 printed digits
+(a second, independent path: the CSV writer formats the display values
+with %.10g, so the tolerance is half a unit in the 10th digit)."""
+import csv
+import json
+import math
+import os
+import subprocess
+
+import pytest
+
+import coning
+from conftest import CLI, example_decks, leaves
+
+DECKS = example_decks()
+
+
+def test_every_example_is_found():
+    assert len(DECKS) > 70  # examples/**.yaml with a model: key
+
+
+@pytest.mark.parametrize("deck", DECKS)
+def test_example_same_summary_as_cli(deck, tmp_path):
+    out = tmp_path / "cli"
+    proc = subprocess.Popen([CLI, "run", deck, "--out", str(out), "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    try:
+        r = coning.run(deck, progress=False)
+        py_err = None
+    except coning.ConingError as e:  # none is expected (all exit 0)
+        r, py_err = None, e
+    _, err = proc.communicate()
+    assert proc.returncode == 0, err
+    assert py_err is None, str(py_err)
+    with open(out / "summary.json") as fh:
+        want = leaves(fh.read())
+    got = leaves(r.summary_text)
+    assert got == want
+    assert r.status == "ok"
+    ts = out / "timeseries.csv"
+    if r.timeseries is not None and ts.exists():
+        _same_series(r, ts)
+
+
+def _same_series(r, path):
+    cat = coning.model(r.model)
+    scale = {o["name"]: o["display_scale"] for o in cat["outputs"]}
+    with open(path) as fh:
+        rows = list(csv.reader(fh))
+    head, body = rows[0], rows[1:]
+    df = r.timeseries
+    assert len(body) == len(df)
+    assert len(head) == 1 + len(df.columns)
+    for j, name in enumerate(["t"] + list(df.columns)):
+        assert head[j].split("_")[0] == name.split("_")[0]
+        col = (df.index.values if j == 0 else df[name].values *
+               scale.get(name, 1.0))
+        for i in range(0, len(body), max(1, len(body) // 50)):
+            c = float(body[i][j])
+            v = col[i]
+            if math.isnan(c):
+                assert math.isnan(v)
+                continue
+            assert abs(v - c) <= 5e-10 * max(abs(c), 1e-300) + 1e-300 or \
+                float("%.10g" % v) == c, (name, i, v, c)
