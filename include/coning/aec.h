@@ -20,7 +20,11 @@
  * read them as I-bar_11, I-bar_22, I-bar_33 (system inertias), which gives a
  * rigid-spacecraft coning decay time constant of 12.5 min against the
  * paper's "12 min" (reading them as platform I_ii gives 13.1 min). The
- * parameter inertia_reading selects the other reading. */
+ * parameter inertia_reading selects the other reading.
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_AEC_H
 #define CONING_AEC_H
 

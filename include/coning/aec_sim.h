@@ -1,6 +1,9 @@
 /* coning/aec_sim.h -- AE-C coning rate versus cone angle by simulation
  * (seed 000 Fig. 7): the library the analyses cone_sweep and cr_map share
- * (src/analysis/aec/aec_sim.c). */
+ * (src/analysis/aec/aec_sim.c).
+ *
+ * Thread safety: reentrant; the rate scans run their cases on their own
+ * threads (nthreads) with one integrator per thread. */
 #ifndef CONING_AEC_SIM_H
 #define CONING_AEC_SIM_H
 

@@ -20,7 +20,9 @@
  * so theta(phi) is explicit; theta -> phi is a 1-D root. The derivation is in
  * docs/aec-theory.md. Functions that root-find or solve polynomials
  * allocate transient GSL workspaces (none is meant for an ODE right-hand
- * side); all are thread-safe (state in arguments only, no statics). */
+ * side); all are thread-safe (state in arguments only, no statics).
+ *
+ * Thread safety: reentrant (see below). */
 #ifndef CONING_AEC_THEORY_H
 #define CONING_AEC_THEORY_H
 

@@ -20,7 +20,11 @@
  *   nose, dx = (x_cg - x_ref)/d calibres):
  *     C_Ma += dx C_Na,  C_Mpa += dx C_Npa
  * Conversions are applied at the table's knots, before interpolation.
- * Derivations: docs/projectile.md section 2. */
+ * Derivations: docs/projectile.md section 2.
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_AERO_H
 #define CONING_AERO_H
 

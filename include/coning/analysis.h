@@ -5,7 +5,11 @@
  * An analysis is a const table like a model: its settings (deck section
  * `run:`) are a parameter table over its own settings struct. Every analysis
  * must work with job->out == NULL (results into the summary only, no files):
- * that is how the sweep engine runs it as one case of many. */
+ * that is how the sweep engine runs it as one case of many.
+ *
+ * Thread safety: analyses are const tables; a case is read-only once set up
+ * and may be shared; a job belongs to one thread (sweeps spawn their own
+ * workers). */
 #ifndef CONING_ANALYSIS_H
 #define CONING_ANALYSIS_H
 

@@ -39,7 +39,10 @@
  *    appendage of 002 Table 1 (26 sub-bodies, 3 modes at 2.0/2.0/2.1 Hz).
  *    The paper publishes no mode shapes: ours is a uniform mast with a tip
  *    reflector whose transverse inertia about Q matches the simplified
- *    model's mu r3^2 (docs/flexible-simplified.md). */
+ *    model's mu r3^2 (docs/flexible-simplified.md).
+ *
+ * Thread safety: loaded modal data are immutable and shared by any number of
+ * threads; loading uses the (thread-safe) units system. */
 #ifndef CONING_APPENDAGE_H
 #define CONING_APPENDAGE_H
 

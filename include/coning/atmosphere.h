@@ -13,7 +13,12 @@
  * A table (coning/table.h CSV): first column the geometric altitude in m
  * (`altitude`, `z` or `h`), then `rho` (kg/m^3) and `a` (m/s) or `T` (K,
  * giving a = (gamma R T)^1/2); SI only; interpolated like the Mach tables;
- * outside its altitudes it is refused, not extrapolated. */
+ * outside its altitudes it is refused, not extrapolated.
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. A tabulated atmosphere is
+ * read-only once loaded. */
 #ifndef CONING_ATMOSPHERE_H
 #define CONING_ATMOSPHERE_H
 

@@ -23,7 +23,11 @@
  * an exact boundary of the roots when E = 0 (with E: M -> M + E). The
  * closed forms err at second order in (H, T) in phi' and third order in
  * lambda (the roots map to -conj under (H, T) -> (-H, -T)); the leading
- * terms are coning_bal_mccoy_error(). Derivations: docs/projectile.md. */
+ * terms are coning_bal_mccoy_error(). Derivations: docs/projectile.md.
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_BALLISTICS_H
 #define CONING_BALLISTICS_H
 

@@ -1,4 +1,6 @@
-/* coning/clock.h -- the wall clock, for the wall times runs report. */
+/* coning/clock.h -- the wall clock, for the wall times runs report.
+ *
+ * Thread safety: reentrant (a monotonic clock read). */
 #ifndef CONING_CLOCK_H
 #define CONING_CLOCK_H
 

@@ -1,4 +1,8 @@
-/* coning/coning.h -- the whole public API. */
+/* coning/coning.h -- the whole public API.
+ *
+ * Thread safety: each header states its own; in short, no global mutable
+ * state except what is named there (udunits2's parser lock, the plugin table
+ * of core/plugin.h, PLplot's process-wide stream). */
 #ifndef CONING_CONING_H
 #define CONING_CONING_H
 #include "coning/aero.h"

@@ -17,7 +17,11 @@
  * d(I psidot sin th)/dt + (I psidot cos th - I_x p) thetadot = M_zeta  (11)
  * Torque-free: theta const, psidot = mu p / cos th (13), phidot = (1-mu) p
  * (14). Variable inertia enters through the time derivatives (003 Eqs.
- * 25-27 "include variable moments of inertia in ... Eq. (8)"). */
+ * 25-27 "include variable moments of inertia in ... Eq. (8)").
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_CONING_SC_H
 #define CONING_CONING_SC_H
 

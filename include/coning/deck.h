@@ -9,7 +9,12 @@
  *   run:        { key: value }  # the analysis's settings
  *   (analysis-specific sections, e.g. sweep:)
  * --set a.b.c=value overrides or adds any value; a value written in
- * brackets is a list (--set 'parameters.cone_axis=[1, 0, 0]'). */
+ * brackets is a list (--set 'parameters.cone_axis=[1, 0, 0]').
+ *
+ * Thread safety: a deck that is not being changed may be read from any
+ * number of threads (the getters and coning_deck_bind are const);
+ * coning_deck_set*, _set_base and _free need exclusive access. Distinct
+ * decks are independent (sweeps clone one per case). */
 #ifndef CONING_DECK_H
 #define CONING_DECK_H
 

@@ -35,7 +35,11 @@
  *   Eq. (19c) "H3 C" read H3/C; Eq. (28a) "- B1 Omega_r" read "+ B1 Omega_r"
  *   (H1 = A omega1 + P_alpha); Eq. (26a) first term: the sign of the
  *   mu a sqrt(1-a^2) sin(2 phi) term follows from Eqs. (20b)-(20c), see
- *   despin_normal.c. */
+ *   despin_normal.c.
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_DESPIN_H
 #define CONING_DESPIN_H
 

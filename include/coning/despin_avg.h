@@ -32,7 +32,11 @@
  *       + eps (2 - mu)[A/(2C)] x2 sqrt(1 - L1^2) sin(phi + alpha)/Sigma,
  * Sigma = Lambda_phi + Lambda_alpha: old = new + {new, W}; this is Eq. (33)
  * with the factor (2 - mu)/2 the paper rounds to 1 kept, and the sign of
- * the mu b1 terms of the re-derived Eq. (26a) (see coning/despin.h). */
+ * the mu b1 terms of the re-derived Eq. (26a) (see coning/despin.h).
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_DESPIN_AVG_H
 #define CONING_DESPIN_AVG_H
 

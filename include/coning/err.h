@@ -2,7 +2,10 @@
  *
  * Every fallible function returns an int (CONING_OK on success) and, on
  * failure, fills a coning_err owned by the caller: no global errno, so
- * sweeps can run cases in threads (STYLE.md section 4). */
+ * sweeps can run cases in threads (STYLE.md section 4).
+ *
+ * Thread safety: reentrant -- an error record is the caller's (one per
+ * thread); coning_init once, before any threads. */
 #ifndef CONING_ERR_H
 #define CONING_ERR_H
 

@@ -32,7 +32,10 @@
  * printed (eps = theta_c - theta3, tau/eps = +K_c ...) give the opposite
  * sign and an unstable real root; the consistent reading eps = theta3 -
  * theta_c is the default (`eps_sign: consistent`), the printed one is
- * selectable (`eps_sign: printed`). docs/flexible.md has the evidence. */
+ * selectable (`eps_sign: printed`). docs/flexible.md has the evidence.
+ *
+ * Thread safety: the derived parameters and matrices are read-only after
+ * derive(); the right-hand side's scratch is per workspace (one per thread). */
 #ifndef CONING_FLEX_H
 #define CONING_FLEX_H
 

@@ -1,6 +1,10 @@
 /* coning/gyrostat.h -- the rigid gyrostat (reference model). State:
  * w[3] body rates, h[nrot] rotor axial momenta, q[4] attitude quaternion
- * (scalar first, body to inertial). See src/models/gyrostat.c. */
+ * (scalar first, body to inertial). See src/models/gyrostat.c.
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_GYROSTAT_H
 #define CONING_GYROSTAT_H
 #include <stddef.h>

@@ -1,6 +1,9 @@
 /* coning/history.h -- a sample history for plots: the rows an analysis
  * keeps of a run (time and a few values) in bounded memory, however long
- * the run. */
+ * the run.
+ *
+ * Thread safety: one history per thread (appending changes it); distinct
+ * histories are independent. */
 #ifndef CONING_HISTORY_H
 #define CONING_HISTORY_H
 

@@ -6,7 +6,11 @@
  * (explicit Runge-Kutta methods); implicit and multistep methods step to
  * the sample times. Events the model declares (next_event) are stepped to
  * exactly. The integrator and the model's workspace are allocated once and
- * reused across runs (cone sweeps). */
+ * reused across runs (cone sweeps).
+ *
+ * Thread safety: one coning_integ per thread (it owns the model's workspace
+ * and the GSL stepper); any number of integrators may share one const
+ * parameter struct. */
 #ifndef CONING_INTEGRATE_H
 #define CONING_INTEGRATE_H
 

@@ -7,7 +7,9 @@
  * against a documented limit, and turn a request beyond it into an input
  * error naming the deck keys and their place. The checks that read a case
  * (coning_sample_count, coning_case_check_run,
- * coning_case_output_estimate) are in coning/analysis.h, above the core. */
+ * coning_case_output_estimate) are in coning/analysis.h, above the core.
+ *
+ * Thread safety: reentrant (pure functions, no state). */
 #ifndef CONING_LIMITS_H
 #define CONING_LIMITS_H
 

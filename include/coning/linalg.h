@@ -1,5 +1,8 @@
 /* coning/linalg.h -- the small dense eigenproblems every stability analysis
- * needs, through LAPACKE (dgeev, dsygv) with OpenBLAS held to one thread. */
+ * needs, through LAPACKE (dgeev, dsygv) with OpenBLAS held to one thread.
+ *
+ * Thread safety: reentrant (LAPACKE with OpenBLAS held to one thread);
+ * coning_linalg_single_thread is process-wide. */
 #ifndef CONING_LINALG_H
 #define CONING_LINALG_H
 

@@ -35,7 +35,11 @@
  * modes") is growth_+ < 0 and growth_- < 0.
  *
  * The + mode precesses at psi-dot_+ = p_r + Omega (same sense as the roll),
- * the - mode at psi-dot_- = p_r - Omega (Eq. 36). */
+ * the - mode at psi-dot_- = p_r - Omega (Eq. 36).
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_MISSILE_H
 #define CONING_MISSILE_H
 

@@ -32,7 +32,10 @@
  * Hooks that evaluate the motion (rhs, jac, output, next_event,
  * apply_event) get both the parameters and the workspace; hooks that
  * depend on the parameters alone (dim, init, state_name) get the
- * parameters only. */
+ * parameters only.
+ *
+ * Thread safety: model tables are const; parameters are read-only after
+ * derive(); workspaces are per thread (see above). */
 #ifndef CONING_MODEL_H
 #define CONING_MODEL_H
 

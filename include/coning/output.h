@@ -12,7 +12,11 @@
  * replaces the previous run's files (those its DIR/manifest.json lists)
  * with this run's and writes a new manifest; coning_outdir_abandon() (an
  * input error found late) leaves DIR as it was, byte for byte;
- * coning_outdir_interrupt() ends the run from a signal watcher. */
+ * coning_outdir_interrupt() ends the run from a signal watcher.
+ *
+ * Thread safety: an output directory, its files and a summary belong to one
+ * thread at a time, except coning_outdir_interrupt (from a signal watcher,
+ * see below); distinct directories are independent. */
 #ifndef CONING_OUTPUT_H
 #define CONING_OUTPUT_H
 

@@ -2,7 +2,12 @@
  * SVG (svgcairo) beside the run's other outputs.
  *
  * PLplot keeps process-wide stream state, so plots are drawn from one
- * thread (the CLI's), never inside sweep workers. */
+ * thread (the CLI's), never inside sweep workers.
+ *
+ * Thread safety: coning_plot_write from one thread at a time (PLplot's
+ * stream state is process-wide: plots are drawn from the calling thread,
+ * never in sweep workers); the first call opens libconing_plot under a lock;
+ * fit_legends and title are reentrant. */
 #ifndef CONING_PLOT_H
 #define CONING_PLOT_H
 

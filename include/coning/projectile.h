@@ -24,7 +24,11 @@
  *                holds of the end rows)
  *   atmosphere   isa (ISO 2533, default) or a CSV table; g (9.80665)
  * Conventions (coning/aero.h): per rad, per q d/V, BRL signs (C_Ma > 0
- * overturning), moments about the CG. */
+ * overturning), moments about the CG.
+ *
+ * Thread safety: reentrant -- every function reads only its arguments (the
+ * const parameter structs may be shared by any number of threads) and writes
+ * only the caller's outputs; no static state. */
 #ifndef CONING_PROJECTILE_H
 #define CONING_PROJECTILE_H
 

@@ -6,7 +6,9 @@
  * exponential rate is the least-squares slope of ln(mean cone) against time
  * over a window of cycles. Growth > 0, decay < 0; time constant = 1/|rate|.
  * Streaming: feed samples as they come; no allocation after alloc except
- * amortised growth of the cycle list. */
+ * amortised growth of the cycle list.
+ *
+ * Thread safety: one estimator per thread; distinct ones are independent. */
 #ifndef CONING_RATE_H
 #define CONING_RATE_H
 

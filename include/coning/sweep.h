@@ -32,7 +32,12 @@
  * (mt19937, seeded with `seed`) drawn in sample order when the plan is
  * built, so case k's values never depend on threads, ranks or resumption;
  * sample s uses the same draws at every product point (common random
- * numbers). */
+ * numbers).
+ *
+ * Thread safety: a plan and a case template are read-only once made and may
+ * be shared by the threads running cases; coning_sweep_case_record and
+ * coning_sweep_run_deck are thread-safe for distinct cases; the journal
+ * functions are reentrant. */
 #ifndef CONING_SWEEP_H
 #define CONING_SWEEP_H
 

@@ -1,7 +1,10 @@
 /* coning/sweep_map.h -- the case-parallel map (core, src/core/sweep_map.c):
  * run a function for every case index on OpenMP threads, with completion
  * callbacks and progress serialised. The sweep (coning/sweep.h) and the
- * analyses that scan many cases (cone_sweep, cr_map) run on it. */
+ * analyses that scan many cases (cone_sweep, cr_map) run on it.
+ *
+ * Thread safety: coning_sweep_map runs fn on its own threads (fn must be
+ * thread-safe for distinct k); done and progress are called one at a time. */
 #ifndef CONING_SWEEP_MAP_H
 #define CONING_SWEEP_MAP_H
 

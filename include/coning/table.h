@@ -15,7 +15,10 @@
  * Fewer rows than a method needs (Steffen 3, Akima 5) fall back to linear
  * for 2 rows and to the constant for 1. The interpolant is read-only after
  * coning_interp_alloc (no accelerator: a bisection over at most
- * CONING_TABLE_MAX_ROWS knots), so one object may serve several threads. */
+ * CONING_TABLE_MAX_ROWS knots), so one object may serve several threads.
+ *
+ * Thread safety: a table is read-only after it is built and may serve any
+ * number of threads. */
 #ifndef CONING_TABLE_H
 #define CONING_TABLE_H
 

@@ -5,7 +5,11 @@
  * converted with udunits2 to the SI unit the parameter table names; a unit of
  * the wrong dimension is rejected with the expected unit in the message.
  * Engineers' spellings that udunits2 lacks or misreads are mapped first
- * (deg, deg/s, rpm, ft-lb and ft-lbf as torque, in-oz as torque, ...). */
+ * (deg, deg/s, rpm, ft-lb and ft-lbf as torque, in-oz as torque, ...).
+ *
+ * Thread safety: one coning_units may be shared by every thread: parsing and
+ * conversion go through udunits2 under one process-wide lock (udunits2's
+ * parser is not reentrant); coning_units_free needs exclusive access. */
 #ifndef CONING_UNITS_H
 #define CONING_UNITS_H
 
