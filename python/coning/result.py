@@ -5,8 +5,6 @@ import json
 import os
 from collections import namedtuple
 
-import numpy as np
-
 from ._core import ffi, lib, text
 
 Quantity = namedtuple("Quantity", "value unit doc")
@@ -16,6 +14,7 @@ Quantity.__doc__ = "A summary result: value (in unit), unit, doc."
 def series_frame(ts):
     """A coning_timeseries as a DataFrame indexed by t (s), SI values;
     ``df.attrs["units"]`` and ``df.attrs["docs"]`` per column."""
+    import numpy as np  # imported here: `import coning` stays light
     import pandas as pd
     if ts == ffi.NULL:
         return None

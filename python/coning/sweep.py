@@ -14,8 +14,6 @@ import os
 import threading
 import concurrent.futures as cf
 
-import numpy as np
-
 from ._core import ffi, lib, raise_err, take_text, units
 from .deck import Deck, as_deck
 from . import progress as _progress
