@@ -46,9 +46,12 @@ def test_example_same_summary_as_cli(deck, tmp_path):
     got = leaves(r.summary_text)
     assert got == want
     assert r.status == "ok"
-    ts = out / "timeseries.csv"
-    if r.timeseries is not None and ts.exists():
-        _same_series(r, ts)
+    # the main series' file: simulate and the stability runs write
+    # timeseries.csv, the projectile trajectory trajectory.csv
+    for name in ("timeseries.csv", "trajectory.csv"):
+        if r.timeseries is not None and (out / name).exists():
+            _same_series(r, out / name)
+            break
 
 
 def _same_series(r, path):
@@ -59,9 +62,10 @@ def _same_series(r, path):
     head, body = rows[0], rows[1:]
     df = r.timeseries
     assert len(body) == len(df)
-    assert len(head) == 1 + len(df.columns)
-    for j, name in enumerate(["t"] + list(df.columns)):
-        assert head[j].split("_")[0] == name.split("_")[0]
+    # the file has t and the first outputs (missile_stability: 7 of them)
+    assert 1 < len(head) <= 1 + len(df.columns)
+    for j, name in enumerate((["t"] + list(df.columns))[:len(head)]):
+        assert head[j] == name or head[j].startswith(name + "_"), (j, name)
         col = (df.index.values if j == 0 else df[name].values *
                scale.get(name, 1.0))
         for i in range(0, len(body), max(1, len(body) // 50)):

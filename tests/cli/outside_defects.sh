@@ -38,9 +38,10 @@ grep -q '^  w *= \[0.002, 0, 1\] rad/s' "$T/list.log" && ok ||
 cmake --install "$BLD" --prefix "$T/inst" >/dev/null 2>&1 && ok || bad "install"
 env -u LD_LIBRARY_PATH "$T/inst/bin/coning" version >"$T/inst.log" 2>&1 && ok ||
   bad "installed coning: $(cat "$T/inst.log")"
-# 5b. an unknown flag is refused (usage, exit 64), not ignored
-for cmd in "models aec_bearing --json" "models --json" "analyses --json" \
-           "version --json" "models aec_bearing gyrostat"; do
+# 5b. an unknown flag is refused (usage, exit 64), not ignored (--json is
+# known to models and analyses since issue 13, alone)
+for cmd in "models aec_bearing --json" "models --yaml" "analyses --brief" \
+           "analyses --json x" "version --json" "models aec_bearing gyrostat"; do
   # shellcheck disable=SC2086
   "$CONING" $cmd >"$T/flag.out" 2>"$T/flag.err"
   rc=$?

@@ -28,6 +28,7 @@
 #include "coning/missile.h"
 #include "coning/plot.h"
 #include "coning/limits.h"
+#include "coning/timeseries.h"
 
 typedef struct {
   coning_run_settings run;
@@ -112,7 +113,8 @@ typedef struct {
   coning_history *h; /* t, alpha, beta, Theta, alpha48, beta48, envelope */
   double err_exact, err_48, theta_max;
   int failed;
-  void *ws; /* the integrator's model workspace */
+  void *ws;                  /* the integrator's model workspace */
+  coning_timeseries *series; /* job->series: t and every output, SI */
 } sim_ctx;
 
 enum { NB = 7 };
@@ -135,6 +137,12 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   /* Eq. (47): |K_+| e^{-lambda_+ t} + |K_-| e^{-lambda_- t} bounds Theta */
   const double env = hypot(p->Kp_re[0], p->Kp_im[0]) * exp(-p->lambda_p * t) +
                      hypot(p->Kp_re[1], p->Kp_im[1]) * exp(-p->lambda_m * t);
+  if (x->series &&
+      coning_timeseries_append_t(
+          x->series, t, x->out, coning_model_missile_linear.noutputs, x->err)) {
+    x->failed = 1;
+    return -1;
+  }
   if (x->csv) {
     const coning_model *m = &coning_model_missile_linear;
     if (coning_model_csv_row(x->csv, m, NCSV(m), t, x->out, x->row, x->err)) {
@@ -177,6 +185,10 @@ static int simulate(coning_job *job, const stab_settings *s, coning_err *err)
       }
     }
   }
+  if (job->series && (rc = coning_timeseries_begin_model(
+                          job->series, &coning_model_missile_linear, err)))
+    goto out;
+  x.series = job->series;
   double y0[CONING_MSL_NSTATE], y1[CONING_MSL_NSTATE];
   if ((rc = m->init(p, y0, err))) goto out;
   coning_integ_stats st;

@@ -28,6 +28,7 @@
 #include "coning/analysis.h"
 #include "coning/plot.h"
 #include "coning/projectile.h"
+#include "coning/timeseries.h"
 
 typedef struct {
   coning_run_settings run;
@@ -90,6 +91,7 @@ typedef struct {
   coning_projectile_ws *ws; /* the integrator's model workspace */
   const traj_settings *s;
   coning_csv *csv;
+  coning_timeseries *series; /* job->series: the rows of trajectory.csv, SI */
   coning_err *err;
   double out[CONING_P6_NOUT];
   double row[1 + CONING_P6_NOUT];
@@ -167,6 +169,11 @@ static void keep(traj_ctx *x, double t)
 
 static int write_row(traj_ctx *x, double t)
 {
+  if (x->series && coning_timeseries_append_t(x->series, t, x->out,
+                                              CONING_P6_NOUT, x->err)) {
+    x->failed = 1;
+    return -1;
+  }
   if (!x->csv) return 0;
   const coning_model *m = &coning_model_projectile_6dof;
   x->row[0] = t;
@@ -619,6 +626,9 @@ static int traj_run(coning_job *job, coning_err *err)
       goto out;
     }
   }
+  if (job->series && (rc = coning_timeseries_begin_model(job->series, m, err)))
+    goto out;
+  x.series = job->series;
   double y0[CONING_P6_NSTATE], y1[CONING_P6_NSTATE], ye[CONING_P6_NSTATE];
   if ((rc = m->init(p, y0, err))) goto out;
   coning_integ_stats st;
