@@ -205,7 +205,9 @@ def sweep(deck, *, executor=None, out=None, histories=False, progress=None,
         executor = cf.ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
     workers = getattr(executor, "_max_workers", None) or os.cpu_count() or 1
     if chunksize is None:
-        chunksize = max(1, min(64, n // (4 * workers) or 1))
+        # small chunks: the last ones do not leave a worker idle (a chunk
+        # costs a future and a few pickled records, well under 1 ms)
+        chunksize = max(1, min(64, n // (16 * workers) or 1))
     chunks = [list(range(i, min(n, i + chunksize)))
               for i in range(0, n, chunksize)]
     records = [None] * n
