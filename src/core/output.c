@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <cjson/cJSON.h>
 #include "coning/output.h"
+#include "core/numfmt.h"
 #include "output_impl.h"
 
 /* A name in DIR: no path separators, no hidden files (the lock, the stage
@@ -179,6 +180,7 @@ struct coning_csv {
   FILE *f;
   size_t ncols;
   unsigned long long pending; /* bytes written, not yet counted */
+  char line[];                /* one row: ncols numbers, commas, newline */
 };
 
 /* Count what was written against the run's output limit, a megabyte at a
@@ -249,13 +251,16 @@ int coning_csv_open_text(coning_outdir *o, const char *name, size_t ncols,
                          coning_err *err)
 {
   *out = NULL;
-  coning_csv *c = calloc(1, sizeof *c);
+  coning_csv *c = calloc(1, sizeof *c + ncols * (CONING_FMT_G_MAX + 1) + 2);
   if (!c) return coning_errf(err, CONING_ENOMEM, "out of memory");
   if (coning_outfile_open(o, name, &c->file, err)) {
     free(c);
     return err->code;
   }
   c->f = coning_outfile_stream(c->file);
+  /* rows of ~100-300 bytes: a 64 KiB buffer writes in fewer system calls
+   * than stdio's default (measured: see bench/run_speed.sh) */
+  setvbuf(c->f, NULL, _IOFBF, (size_t)1 << 16);
   c->ncols = ncols;
   for (size_t i = 0; i < ncols; i++) {
     char lab[160];
@@ -282,33 +287,40 @@ const char *coning_format_exact(double v, char *buf, size_t len)
   return buf;
 }
 
-static int put_value(FILE *f, double v)
+/* The row formatted into c->line ("%.10g" by coning_fmt_g, printf's own
+ * characters at a seventh of the cost); its length. */
+static size_t format_row(coning_csv *c, const double v[])
 {
-  if (isfinite(v)) return fprintf(f, "%.10g", v);
-  fputs(isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"), f);
-  return 4;
+  char *p = c->line;
+  for (size_t i = 0; i < c->ncols; i++) {
+    if (i) *p++ = ',';
+    if (isfinite(v[i])) {
+      p += coning_fmt_g(p, v[i], 10);
+    } else {
+      const char *s = isnan(v[i]) ? "nan" : (v[i] > 0 ? "inf" : "-inf");
+      const size_t n = strlen(s);
+      memcpy(p, s, n), p += n;
+    }
+  }
+  return (size_t)(p - c->line);
 }
 
 int coning_csv_row(coning_csv *c, const double v[], coning_err *err)
 {
-  int n = 1;
-  for (size_t i = 0; i < c->ncols; i++) {
-    if (i) fputc(',', c->f), n++;
-    n += put_value(c->f, v[i]);
-  }
-  if (fputc('\n', c->f) == EOF)
+  size_t n = format_row(c, v);
+  c->line[n++] = '\n';
+  if (fwrite(c->line, 1, n, c->f) != n)
     return coning_errf(err, CONING_EIO, "CSV write failed: %s",
                        strerror(errno));
-  return csv_count(c, n, err);
+  return csv_count(c, (int)n, err);
 }
 
 int coning_csv_row_text(coning_csv *c, const double v[], const char *text,
                         coning_err *err)
 {
-  for (size_t i = 0; i < c->ncols; i++) {
-    if (i) fputc(',', c->f);
-    csv_count(c, put_value(c->f, v[i]) + 1, NULL);
-  }
+  const size_t n = format_row(c, v);
+  fwrite(c->line, 1, n, c->f);
+  csv_count(c, (int)n + 1, NULL);
   fputc(',', c->f);
   fputc('"', c->f);
   for (const char *s = text ? text : ""; *s; s++) {

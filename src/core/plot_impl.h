@@ -3,6 +3,7 @@
  * Not installed. */
 #ifndef CONING_PLOT_IMPL_H
 #define CONING_PLOT_IMPL_H
+#include <stddef.h>
 #include "coning/err.h"
 #include "coning/plot.h"
 
@@ -17,6 +18,13 @@ int coning_plot_backend_write(const coning_figure *fig, coning_outdir *o,
 /* Does the panel's x (y = 0) or y axis span at least a decade of positive
  * values? (A log axis over less carries no PLplot labels: drawn linear.) */
 int coning_plot_span_decades(const coning_panel *p, int y);
+
+/* A long line series with x non-decreasing (a time history), decimated
+ * into bx, by (4 CONING_PLOT_DECIM_BINS points each, y through log10 if
+ * logy); 0 if it does not qualify or memory is short (then it is drawn
+ * whole). */
+size_t coning_plot_decimate_series(const coning_series *se, int logy,
+                                   double *bx, double *by);
 
 /* Run draw(ctx), which calls PLplot, so that PLplot can neither exit the
  * process nor print: a fatal PLplot error returns CONING_EINTERNAL with

@@ -2,7 +2,8 @@
  * drivers, kept out of the core library (issue 13) so that a program that
  * never plots -- `import coning`, `coning check` -- maps no PLplot, cairo
  * or pango. libconing's coning_plot_write() (src/core/plot.c) opens this
- * library on the first plot and calls coning_plot_backend_write().
+ * library on the first plot and calls coning_plot_backend_write(); the
+ * decimation and legend geometry stay in the core (no PLplot in them).
  *
  * One figure is drawn twice, with pngcairo and svgcairo, each into a
  * temporary that is renamed into place (coning_outfile). PLplot's stream
@@ -170,18 +171,23 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
         p->title ? p->title : "");
   for (size_t s = 0; s < p->nseries; s++) {
     const coning_series *se = &p->series[s];
-    size_t m = 0;
-    for (size_t i = 0; i < se->n; i++) {
-      double x = tr(se->x[i], p->logx), y = tr(se->y[i], p->logy);
-      if (!isfinite(x) || !isfinite(y)) continue;
-      bx[m] = x;
-      by[m] = y;
-      m++;
-    }
     const int style = se->style & 15, color = se->style >> 4;
     const int fill =
         style == CONING_PLOT_FILL || style == CONING_PLOT_FILL_WARN;
     const int warn = style == CONING_PLOT_FILL_WARN;
+    /* lines (not points, not filled polygons) are decimated to the plot's
+     * resolution */
+    size_t m = p->logx || style == 1 || fill
+                   ? 0
+                   : coning_plot_decimate_series(se, p->logy, bx, by);
+    if (m == 0)
+      for (size_t i = 0; i < se->n; i++) {
+        double x = tr(se->x[i], p->logx), y = tr(se->y[i], p->logy);
+        if (!isfinite(x) || !isfinite(y)) continue;
+        bx[m] = x;
+        by[m] = y;
+        m++;
+      }
     plcol0(fill        ? (warn ? 13 : 11)
            : color > 0 ? (PLINT)color
                        : (PLINT)(2 + s % 9));
