@@ -61,8 +61,9 @@ typedef struct {
   double *first, *last, *mx, *mn;
   size_t nsamp;
   int wrote_error;
-  double cone_limit; /* rad, 0: none */
-  void *ws;          /* the integrator's model workspace */
+  double cone_limit;           /* rad, 0: none */
+  void *ws;                    /* the integrator's model workspace */
+  const coning_quantity *outs; /* the output rows for this case */
 } sim_ctx;
 
 static int sample(double t, const double y[], size_t dim, void *vc)
@@ -74,7 +75,7 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   x->row[0] = t;
   for (size_t i = 0; i < x->nout; i++) {
     double v = x->out[i];
-    x->row[1 + i] = v * m->outputs[i].scale;
+    x->row[1 + i] = v * x->outs[i].scale;
     if (x->nsamp == 0) x->first[i] = v, x->mx[i] = v, x->mn[i] = v;
     if (v > x->mx[i]) x->mx[i] = v;
     if (v < x->mn[i]) x->mn[i] = v;
@@ -145,10 +146,10 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   char labels[8][96];
   for (size_t j = 0; j < x->npl && j < CONING_PLOT_MAX_PANELS; j++) {
     coning_panel *p = &fig.panel[fig.npanels++];
-    label_of(&m->outputs[x->pl[j]], labels[j], sizeof labels[j]);
+    label_of(&x->outs[x->pl[j]], labels[j], sizeof labels[j]);
     p->xlabel = "t (s)";
     p->ylabel = labels[j];
-    p->title = m->outputs[x->pl[j]].doc;
+    p->title = x->outs[x->pl[j]].doc;
     double *xs = cols + 2 * j * cap, *ys = xs + cap;
     const size_t n = coning_plot_decim_get(x->pd, j, xs, ys);
     p->series[0] = (coning_series){xs, ys, n, NULL, 0};
@@ -159,11 +160,34 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   return rc;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The time-constant panel's y range: the central 80 % of the windows with a
+ * margin of half their spread, at least 2 % of the median. A cone that
+ * saturates (a flip ending at 90 deg) sends the last windows' time
+ * constants to infinity, which would flatten the rest to a line at zero,
+ * and a steady rate spans a few 1e-3 of its value, which PLplot labels
+ * with repeated numbers; windows outside the range are clipped. tc is
+ * sorted in place (a copy). */
+static void tc_range(double *tc, size_t n, double *lo, double *hi)
+{
+  qsort(tc, n, sizeof *tc, cmp_double);
+  const double a = tc[n / 10], b = tc[n - 1 - n / 10], med = tc[n / 2];
+  const double pad = fmax(0.5 * (b - a), 0.02 * fabs(med));
+  *lo = fmax(tc[0], a - pad) - 0.02 * fabs(med);
+  *hi = fmin(tc[n - 1], b + pad) + 0.02 * fabs(med);
+  if (!(*hi > *lo)) *lo = med - 1, *hi = med + 1;
+}
+
 static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
 {
   const coning_model *m = x->c->model;
   size_t nc = coning_rate_ncycles(x->rate), win = (size_t)x->s->rate_window;
-  const double scale = m->outputs[m->cone_output].scale;
+  const double scale = x->outs[m->cone_output].scale;
   double period = coning_rate_period(x->rate);
   coning_summary_result(job->summary, "nutation_period", period, "s",
                         "mean period of the nutation phase signal");
@@ -186,18 +210,18 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
   coning_summary_result(job->summary, "time_constant_end", 1.0 / fabs(r1), "s",
                         "1/|rate| at the end");
   coning_summary_result(job->summary, "cone_cycle_mean_start", c0 * scale,
-                        m->outputs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp, NULL);
   coning_summary_result(job->summary, "cone_cycle_mean_end", c1 * scale,
-                        m->outputs[m->cone_output].disp, NULL);
+                        x->outs[m->cone_output].disp, NULL);
   if (!job->out) return CONING_OK;
 
   /* the local rate history: centred windows */
   size_t nr = nc - win + 1;
-  double *tt = malloc(4 * nr * sizeof *tt);
+  double *tt = malloc(5 * nr * sizeof *tt);
   if (!tt) return coning_errf(err, CONING_ENOMEM, "out of memory");
-  double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr;
+  double *cc = tt + nr, *rr = cc + nr, *tc = rr + nr, *ts = tc + nr;
   static const char *const names[] = {"t", "cone", "rate", "time_constant"};
-  const char *units[] = {"s", m->outputs[m->cone_output].disp, "1/s", "min"};
+  const char *units[] = {"s", x->outs[m->cone_output].disp, "1/s", "min"};
   coning_csv *csv;
   int rc =
       coning_csv_open(job->out, "coning_rate.csv", 4, names, units, &csv, err);
@@ -233,6 +257,8 @@ static int rate_outputs(sim_ctx *x, coning_job *job, coning_err *err)
                        .xlabel = "cone (deg)",
                        .ylabel = "time constant (min)",
                        .logx = 1};
+    memcpy(ts, tc, nr * sizeof *ts);
+    tc_range(ts, nr, &fig.panel[1].ymin, &fig.panel[1].ymax);
     fig.panel[1].series[0] = (coning_series){cc, tc, nr, NULL, 1};
     fig.panel[1].nseries = 1;
     rc = coning_plot_write(&fig, job->out, "coning_rate", err);
@@ -261,6 +287,13 @@ static int sim_run(coning_job *job, coning_err *err)
   x.last = x.first + m->noutputs + 1, x.mx = x.last + m->noutputs + 1;
   x.mn = x.mx + m->noutputs + 1;
   double *y0 = x.mn + m->noutputs + 1, *y1 = y0 + dim;
+  coning_quantity *rows =
+      m->outputs_for ? calloc(m->noutputs, sizeof *rows) : NULL;
+  if (m->outputs_for && !rows) {
+    rc = coning_errf(err, CONING_ENOMEM, "out of memory");
+    goto out;
+  }
+  x.outs = coning_model_outputs(m, c->p, rows);
   if ((rc = m->init(c->p, y0, err))) goto out;
   if (!(w = coning_integ_alloc(m, c->p, &o, err))) {
     rc = err->code;
@@ -278,18 +311,16 @@ static int sim_run(coning_job *job, coning_err *err)
     if (nc > 128) nc = 128;
     names[0] = "t", units[0] = "s";
     for (size_t i = 0; i + 1 < nc; i++) {
-      names[1 + i] = m->outputs[i].name;
-      units[1 + i] = m->outputs[i].disp && *m->outputs[i].disp
-                         ? m->outputs[i].disp
-                         : m->outputs[i].unit;
+      names[1 + i] = x.outs[i].name;
+      units[1 + i] =
+          x.outs[i].disp && *x.outs[i].disp ? x.outs[i].disp : x.outs[i].unit;
     }
     if ((rc = coning_csv_open(job->out, "timeseries.csv", nc, names, units,
                               &x.csv, err)))
       goto out;
     if (s->plots) {
-      const int *pl = m->plot_outputs;
-      static const int first4[] = {0, 1, 2, 3, -1};
-      if (!pl) pl = first4;
+      int pl[7];
+      coning_model_plots(m, c->p, pl, 7);
       for (size_t j = 0; pl[j] >= 0 && j < 6; j++)
         if ((size_t)pl[j] < m->noutputs) x.pl[x.npl++] = pl[j];
       if (x.npl && !(x.pd = coning_plot_decim_alloc(
@@ -342,7 +373,7 @@ static int sim_run(coning_job *job, coning_err *err)
                             "there");
   }
   for (size_t i = 0; i < m->noutputs && x.nsamp; i++) {
-    const coning_quantity *q = &m->outputs[i];
+    const coning_quantity *q = &x.outs[i];
     const char *u = coning_quantity_unit(q);
     char nm[128];
     snprintf(nm, sizeof nm, "%s_final", q->name);
@@ -367,6 +398,7 @@ out:
   coning_integ_free(w);
   coning_rate_free(x.rate);
   coning_plot_decim_free(x.pd);
+  free(rows);
   free(buf);
   return rc;
 }

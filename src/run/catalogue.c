@@ -13,6 +13,7 @@ static const char *section_name(int s)
 {
   return s == CONING_SEC_PARAM     ? "parameters"
          : s == CONING_SEC_INITIAL ? "initial"
+         : s == CONING_SEC_FIELD   ? "field"
                                    : "run";
 }
 
@@ -31,6 +32,10 @@ static const char *type_name(coning_type t)
     return "list";
   case CONING_STR:
     return "string";
+  case CONING_RECORD:
+    return "record";
+  case CONING_RECORDS:
+    return "records";
   }
   return "?";
 }
@@ -51,6 +56,25 @@ static cJSON *choices(const char *c)
     snprintf(buf, sizeof buf, "%.*s", (int)n, c);
     cJSON_AddItemToArray(a, cJSON_CreateString(buf));
     c += n + (c[n] == '|');
+  }
+  return a;
+}
+
+static cJSON *param(const coning_param *q);
+
+/* A record's kinds: each with its tag value (name), doc and field table. */
+static cJSON *kinds(const coning_param *q)
+{
+  cJSON *a = cJSON_CreateArray();
+  for (size_t k = 0; k < q->nkinds; k++) {
+    const coning_record_kind *rk = &q->kinds[k];
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "name", rk->name ? rk->name : "");
+    cJSON_AddStringToObject(o, "doc", rk->doc ? rk->doc : "");
+    cJSON *f = cJSON_AddArrayToObject(o, "fields");
+    for (size_t i = 0; i < rk->nfields; i++)
+      cJSON_AddItemToArray(f, param(&rk->fields[i]));
+    cJSON_AddItemToArray(a, o);
   }
   return a;
 }
@@ -87,8 +111,16 @@ static cJSON *param(const coning_param *q)
     cJSON_AddBoolToObject(o, "min_excluded", (q->flags & CONING_F_GT_MIN) != 0);
     cJSON_AddBoolToObject(o, "nonzero", (q->flags & CONING_F_NONZERO) != 0);
   }
-  if (q->type == CONING_VEC || q->type == CONING_STR)
+  if (q->type == CONING_VEC || q->type == CONING_STR ||
+      q->type == CONING_RECORDS)
     cJSON_AddNumberToObject(o, "max_length", (double)q->maxlen);
+  if (q->type == CONING_RECORD || q->type == CONING_RECORDS) {
+    if (q->tag)
+      cJSON_AddStringToObject(o, "tag", q->tag);
+    else
+      cJSON_AddNullToObject(o, "tag");
+    cJSON_AddItemToObject(o, "kinds", kinds(q));
+  }
   if (q->type == CONING_STR) {
     cJSON_AddBoolToObject(o, "file", (q->flags & CONING_F_PATH) != 0);
     if (q->choices) cJSON_AddItemToObject(o, "words", choices(q->choices));
