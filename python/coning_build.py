@@ -74,6 +74,9 @@ size_t coning_timeseries_nrows(const coning_timeseries *ts);
 const char *coning_timeseries_name(const coning_timeseries *ts, size_t j);
 const char *coning_timeseries_unit(const coning_timeseries *ts, size_t j);
 const char *coning_timeseries_doc(const coning_timeseries *ts, size_t j);
+const char *coning_timeseries_display_unit(const coning_timeseries *ts,
+                                           size_t j);
+double coning_timeseries_display_scale(const coning_timeseries *ts, size_t j);
 const double *coning_timeseries_data(const coning_timeseries *ts);
 
 typedef void (*coning_progress_fn)(void *ctx, double frac, const char *what);

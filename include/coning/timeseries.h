@@ -34,8 +34,15 @@ int coning_timeseries_begin(coning_timeseries *ts, size_t ncols,
                             const char *const names[],
                             const char *const units[], const char *const docs[],
                             coning_err *err);
-/* The columns t (s) and the model's outputs in their SI units. */
+/* The columns t (s) and the model's outputs for derived parameters p (a
+ * configurable model's rows: coning_model_outputs) in their SI units, with
+ * their display units and scales. */
 int coning_timeseries_begin_model(coning_timeseries *ts, const coning_model *m,
+                                  const void *p, coning_err *err);
+/* Column j's display unit (what the CSV files and summaries show) and
+ * display = SI * scale; by default the SI unit and 1. */
+int coning_timeseries_set_display(coning_timeseries *ts, size_t j,
+                                  const char *unit, double scale,
                                   coning_err *err);
 /* One row of ncols values (SI). Amortised O(1); CONING_ENOMEM on failure. */
 int coning_timeseries_append(coning_timeseries *ts, const double row[],
@@ -51,6 +58,9 @@ size_t coning_timeseries_nrows(const coning_timeseries *ts);
 const char *coning_timeseries_name(const coning_timeseries *ts, size_t j);
 const char *coning_timeseries_unit(const coning_timeseries *ts, size_t j);
 const char *coning_timeseries_doc(const coning_timeseries *ts, size_t j);
+const char *coning_timeseries_display_unit(const coning_timeseries *ts,
+                                           size_t j);
+double coning_timeseries_display_scale(const coning_timeseries *ts, size_t j);
 /* nrows * ncols values, row-major (row i, column j at i * ncols + j); NULL
  * when empty. Valid until the next append, begin or free. */
 const double *coning_timeseries_data(const coning_timeseries *ts);

@@ -13,7 +13,8 @@ Quantity.__doc__ = "A summary result: value (in unit), unit, doc."
 
 def series_frame(ts):
     """A coning_timeseries as a DataFrame indexed by t (s), SI values;
-    ``df.attrs["units"]`` and ``df.attrs["docs"]`` per column."""
+    ``df.attrs["units"]`` (SI), ``["docs"]``, ``["display_units"]`` and
+    ``["display_scale"]`` (display = SI * scale) per column."""
     import numpy as np  # imported here: `import coning` stays light
     import pandas as pd
     if ts == ffi.NULL:
@@ -23,6 +24,8 @@ def series_frame(ts):
     names = [text(lib.coning_timeseries_name(ts, j)) for j in range(nc)]
     units = [text(lib.coning_timeseries_unit(ts, j)) for j in range(nc)]
     docs = [text(lib.coning_timeseries_doc(ts, j)) for j in range(nc)]
+    disp = [text(lib.coning_timeseries_display_unit(ts, j)) for j in range(nc)]
+    scale = [lib.coning_timeseries_display_scale(ts, j) for j in range(nc)]
     p = lib.coning_timeseries_data(ts)
     if nr and p != ffi.NULL:
         a = np.frombuffer(ffi.buffer(p, nr * nc * 8), dtype=np.float64)
@@ -33,6 +36,9 @@ def series_frame(ts):
                       index=pd.Index(a[:, 0], name=names[0]))
     df.attrs["units"] = dict(zip(names, units))
     df.attrs["docs"] = dict(zip(names, docs))
+    # what the CSV files and the summary show: display = SI * scale
+    df.attrs["display_units"] = dict(zip(names, disp))
+    df.attrs["display_scale"] = dict(zip(names, scale))
     return df
 
 

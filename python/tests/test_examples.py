@@ -55,8 +55,13 @@ def test_example_same_summary_as_cli(deck, tmp_path):
 
 
 def _same_series(r, path):
+    # the series' own display scales: a configurable model's columns (the
+    # spinner's dampers) depend on the case, not only on the catalogue
+    scale = r.timeseries.attrs["display_scale"]
     cat = coning.model(r.model)
-    scale = {o["name"]: o["display_scale"] for o in cat["outputs"]}
+    if not any(p["type"].startswith("record") for p in cat["parameters"]):
+        assert all(scale[o["name"]] == o["display_scale"]
+                   for o in cat["outputs"])
     with open(path) as fh:
         rows = list(csv.reader(fh))
     head, body = rows[0], rows[1:]

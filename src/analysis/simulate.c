@@ -330,7 +330,8 @@ static int sim_run(coning_job *job, coning_err *err)
       }
     }
   }
-  if (job->series && (rc = coning_timeseries_begin_model(job->series, m, err)))
+  if (job->series &&
+      (rc = coning_timeseries_begin_model(job->series, m, c->p, err)))
     goto out;
   coning_integ_stats st;
   coning_err ierr;

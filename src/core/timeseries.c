@@ -7,7 +7,8 @@
 
 struct coning_timeseries {
   size_t ncols, nrows, cap; /* cap: rows allocated */
-  char **name, **unit, **doc;
+  char **name, **unit, **doc, **disp;
+  double *scale; /* display = SI * scale */
   double *v;
 };
 
@@ -22,11 +23,15 @@ static void drop_columns(coning_timeseries *ts)
     free(ts->name[j]);
     free(ts->unit[j]);
     free(ts->doc[j]);
+    free(ts->disp[j]);
   }
   free(ts->name);
   free(ts->unit);
   free(ts->doc);
-  ts->name = ts->unit = ts->doc = NULL;
+  free(ts->disp);
+  free(ts->scale);
+  ts->name = ts->unit = ts->doc = ts->disp = NULL;
+  ts->scale = NULL;
   ts->ncols = ts->nrows = 0;
 }
 
@@ -52,13 +57,17 @@ int coning_timeseries_begin(coning_timeseries *ts, size_t ncols,
   ts->name = calloc(ncols ? ncols : 1, sizeof *ts->name);
   ts->unit = calloc(ncols ? ncols : 1, sizeof *ts->unit);
   ts->doc = calloc(ncols ? ncols : 1, sizeof *ts->doc);
-  if (!ts->name || !ts->unit || !ts->doc) goto nomem;
+  ts->disp = calloc(ncols ? ncols : 1, sizeof *ts->disp);
+  ts->scale = calloc(ncols ? ncols : 1, sizeof *ts->scale);
+  if (!ts->name || !ts->unit || !ts->doc || !ts->disp || !ts->scale) goto nomem;
   ts->ncols = ncols;
   for (size_t j = 0; j < ncols; j++) {
     ts->name[j] = dup_or_empty(names[j]);
     ts->unit[j] = dup_or_empty(units[j]);
     ts->doc[j] = dup_or_empty(docs ? docs[j] : NULL);
-    if (!ts->name[j] || !ts->unit[j] || !ts->doc[j]) goto nomem;
+    ts->disp[j] = dup_or_empty(units[j]);
+    ts->scale[j] = 1.0;
+    if (!ts->name[j] || !ts->unit[j] || !ts->doc[j] || !ts->disp[j]) goto nomem;
   }
   /* rows of the old width are dropped with their block */
   ts->cap = 0;
@@ -71,21 +80,46 @@ nomem:
 }
 
 int coning_timeseries_begin_model(coning_timeseries *ts, const coning_model *m,
-                                  coning_err *err)
+                                  const void *p, coning_err *err)
 {
   const size_t n = 1 + m->noutputs;
   const char **nm = malloc(3 * n * sizeof *nm);
-  if (!nm) return coning_errf(err, CONING_ENOMEM, "time series: out of memory");
+  coning_quantity *rows =
+      m->outputs_for ? calloc(m->noutputs, sizeof *rows) : NULL;
+  if (!nm || (m->outputs_for && !rows)) {
+    free(nm);
+    free(rows);
+    return coning_errf(err, CONING_ENOMEM, "time series: out of memory");
+  }
+  const coning_quantity *q = coning_model_outputs(m, p, rows);
   const char **un = nm + n, **dc = un + n;
   nm[0] = "t", un[0] = "s", dc[0] = "time";
   for (size_t i = 0; i < m->noutputs; i++) {
-    nm[1 + i] = m->outputs[i].name;
-    un[1 + i] = m->outputs[i].unit;
-    dc[1 + i] = m->outputs[i].doc;
+    nm[1 + i] = q[i].name;
+    un[1 + i] = q[i].unit;
+    dc[1 + i] = q[i].doc;
   }
   int rc = coning_timeseries_begin(ts, n, nm, un, dc, err);
+  for (size_t i = 0; i < m->noutputs && !rc; i++)
+    rc = coning_timeseries_set_display(ts, 1 + i, coning_quantity_unit(&q[i]),
+                                       q[i].scale, err);
   free(nm);
+  free(rows);
   return rc;
+}
+
+int coning_timeseries_set_display(coning_timeseries *ts, size_t j,
+                                  const char *unit, double scale,
+                                  coning_err *err)
+{
+  if (j >= ts->ncols)
+    return coning_errf(err, CONING_EINTERNAL, "time series: no column %zu", j);
+  char *d = dup_or_empty(unit);
+  if (!d) return coning_errf(err, CONING_ENOMEM, "time series: out of memory");
+  free(ts->disp[j]);
+  ts->disp[j] = d;
+  ts->scale[j] = scale;
+  return CONING_OK;
 }
 
 static int grow(coning_timeseries *ts, coning_err *err)
@@ -145,6 +179,17 @@ const char *coning_timeseries_unit(const coning_timeseries *ts, size_t j)
 const char *coning_timeseries_doc(const coning_timeseries *ts, size_t j)
 {
   return j < ts->ncols ? ts->doc[j] : NULL;
+}
+
+const char *coning_timeseries_display_unit(const coning_timeseries *ts,
+                                           size_t j)
+{
+  return j < ts->ncols ? ts->disp[j] : NULL;
+}
+
+double coning_timeseries_display_scale(const coning_timeseries *ts, size_t j)
+{
+  return j < ts->ncols ? ts->scale[j] : 0.0;
 }
 
 const double *coning_timeseries_data(const coning_timeseries *ts)

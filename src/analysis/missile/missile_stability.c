@@ -186,7 +186,7 @@ static int simulate(coning_job *job, const stab_settings *s, coning_err *err)
     }
   }
   if (job->series && (rc = coning_timeseries_begin_model(
-                          job->series, &coning_model_missile_linear, err)))
+                          job->series, &coning_model_missile_linear, p, err)))
     goto out;
   x.series = job->series;
   double y0[CONING_MSL_NSTATE], y1[CONING_MSL_NSTATE];

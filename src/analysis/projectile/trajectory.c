@@ -626,7 +626,8 @@ static int traj_run(coning_job *job, coning_err *err)
       goto out;
     }
   }
-  if (job->series && (rc = coning_timeseries_begin_model(job->series, m, err)))
+  if (job->series &&
+      (rc = coning_timeseries_begin_model(job->series, m, p, err)))
     goto out;
   x.series = job->series;
   double y0[CONING_P6_NSTATE], y1[CONING_P6_NSTATE], ye[CONING_P6_NSTATE];
