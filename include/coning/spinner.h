@@ -27,7 +27,11 @@
  *   [ q (4, scalar first, body to inertial) | coordinates (ncoord) |
  *     u (nu) | controller states (nz) | work integrals (3: dissipated
  *     energy, motor work, external-torque work) | yo-yo phase (1 if any) ]
- * with the offsets in the derived parameters (i_coord, i_u, ...). */
+ * with the offsets in the derived parameters (i_coord, i_u, ...).
+ *
+ * Thread safety: reentrant -- derived parameters are read-only and may be
+ * shared; the right-hand side's scratch is per workspace (one per
+ * thread). */
 #ifndef CONING_SPINNER_H
 #define CONING_SPINNER_H
 
