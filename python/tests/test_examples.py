@@ -81,3 +81,28 @@ def _same_series(r, path):
                 continue
             assert abs(v - c) <= 5e-10 * max(abs(c), 1e-300) + 1e-300 or \
                 float("%.10g" % v) == c, (name, i, v, c)
+
+
+@pytest.mark.parametrize("deck", ["examples/aec/gyrostat_rigid.yaml",
+                                  "examples/coning/missile_finned.yaml"])
+def test_run_with_out_writes_the_cli_files(deck, tmp_path):
+    """coning.run(deck, out=DIR) writes the files `coning run DECK --out DIR`
+    writes: the same names (manifest.json), every CSV byte for byte, the
+    same summary leaves; Result.files points at them."""
+    p = subprocess.run([CLI, "run", deck, "--out", str(tmp_path / "cli"),
+                        "--quiet"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    r = coning.run(deck, out=tmp_path / "py", progress=False)
+    man = {}
+    for side in ("cli", "py"):
+        with open(tmp_path / side / "manifest.json") as fh:
+            man[side] = sorted(f["name"] for f in json.load(fh)["files"])
+    assert man["py"] == man["cli"]
+    assert sorted(r.files) == sorted(set(man["py"]) | {"summary.json"})
+    for name in man["cli"]:
+        if name.endswith(".csv"):
+            assert (tmp_path / "py" / name).read_bytes() == (
+                tmp_path / "cli" / name).read_bytes(), name
+    with open(tmp_path / "cli" / "summary.json") as fh:
+        assert leaves(r.summary_text) == leaves(fh.read())
+    assert os.path.exists(r.files["summary.json"])
