@@ -29,6 +29,7 @@
 #include "coning/linalg.h"
 #include "coning/plot.h"
 #include "coning/projectile.h"
+#include "coning/timeseries.h"
 
 typedef struct {
   coning_run_settings run;
@@ -123,6 +124,7 @@ typedef struct {
   double *buf; /* t, right, up, yaw, right_cf, up_cf, envelope */
   size_t n, cap, stride, count;
   int failed;
+  coning_timeseries *series; /* job->series: t and every output, SI */
 } sim_ctx;
 
 enum { NB = 7 };
@@ -136,6 +138,11 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   m->output(t, y, p, x->ws, x->out);
   x->max_err = fmax(x->max_err, x->out[5]);
   if (x->out[2] > x->max_yaw) x->max_yaw = x->out[2], x->t_max_yaw = t;
+  if (x->series &&
+      coning_timeseries_append_t(x->series, t, x->out, m->noutputs, x->err)) {
+    x->failed = 1;
+    return -1;
+  }
   if (x->csv) {
     x->row[0] = t;
     for (size_t i = 0; i < m->noutputs; i++)
@@ -198,6 +205,10 @@ static int simulate(coning_job *job, const pstab_settings *s, coning_err *err)
       }
     }
   }
+  if (job->series &&
+      (rc = coning_timeseries_begin_model(job->series, m, p, err)))
+    goto out;
+  x.series = job->series;
   double y0[CONING_PL_NSTATE], y1[CONING_PL_NSTATE];
   if ((rc = m->init(p, y0, err))) goto out;
   coning_integ_stats st;
