@@ -144,6 +144,11 @@ static double tr(double v, int log)
 int coning_plot_span_decades(const coning_panel *p, int y)
 {
   double lo = INFINITY, hi = -INFINITY;
+  if (p->image) { /* a map's extent counts as data */
+    const double a = y ? p->image->y0 : p->image->x0;
+    const double b = y ? p->image->y1 : p->image->x1;
+    if (a > 0 && b > 0) lo = fmin(a, b), hi = fmax(a, b);
+  }
   for (size_t s = 0; s < p->nseries; s++)
     for (size_t i = 0; i < p->series[s].n; i++) {
       double v = y ? p->series[s].y[i] : p->series[s].x[i];
