@@ -12,7 +12,10 @@
  * steady motion the monodromy matrix (variational equations integrated
  * with the model's events) and its Floquet multipliers. Beside the
  * nutation eigenvalue, the model's energy-sink estimates with the flags of
- * linear_stability.md 5.4. docs/linear-stability.md. */
+ * linear_stability.md 5.4. docs/linear-stability.md.
+ *
+ * Thread safety: reentrant -- the functions read const parameters and write
+ * only the caller's results and workspaces (one per thread). */
 #ifndef CONING_LINSTAB_H
 #define CONING_LINSTAB_H
 
