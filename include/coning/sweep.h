@@ -93,6 +93,14 @@ int coning_sweep_template(const coning_sweep_plan *p, const coning_deck *d,
                           const char *name, coning_deck **out, char **text,
                           coning_err *err);
 
+/* The same for any analysis that drives cases (the design analyses,
+ * coning/design.h): d without its `section:` (and without any `sweep:`,
+ * `solve:`, `sensitivity:` or `statistics:` section), `analysis:` set to
+ * analysis and `run:` taken from `section.run:`. */
+int coning_case_template(const coning_deck *d, const char *section,
+                         const char *analysis, const char *name,
+                         coning_deck **out, char **text, coning_err *err);
+
 /* Case k as a full deck: a clone of the template with each swept path set
  * to its value (coning_deck_set_path). */
 int coning_sweep_case_deck(const coning_sweep_plan *p, const coning_deck *tmpl,

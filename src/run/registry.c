@@ -6,6 +6,11 @@
 /* the generic ones: any model, any deck */
 extern const coning_analysis coning_analysis_simulate;
 extern const coning_analysis coning_analysis_sweep;
+/* design and uncertainty on any analysis (issue 17, src/run/design*.c) */
+extern const coning_analysis coning_analysis_derive;
+extern const coning_analysis coning_analysis_solve;
+extern const coning_analysis coning_analysis_sensitivity;
+extern const coning_analysis coning_analysis_statistics;
 /* seed 000: Fig. 7; Eqs. 13-21; Figs. 8-10 */
 extern const coning_analysis coning_analysis_cone_sweep;
 extern const coning_analysis coning_analysis_interface_theory;
@@ -31,6 +36,10 @@ extern const coning_analysis coning_analysis_trajectory;
 static const coning_analysis *const analyses[] = {
     &coning_analysis_simulate,
     &coning_analysis_sweep,
+    &coning_analysis_derive,
+    &coning_analysis_solve,
+    &coning_analysis_sensitivity,
+    &coning_analysis_statistics,
     &coning_analysis_cone_sweep,
     &coning_analysis_interface_theory,
     &coning_analysis_cr_map,

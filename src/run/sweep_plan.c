@@ -993,24 +993,42 @@ int coning_sweep_template(const coning_sweep_plan *p, const coning_deck *d,
                           const char *name, coning_deck **out, char **text,
                           coning_err *err)
 {
+  return coning_case_template(d, "sweep", p->analysis, name, out, text, err);
+}
+
+/* the sections of the design analyses (coning/design.h), which drive
+ * cases like a sweep and are no part of any case */
+static int design_section(const char *k)
+{
+  return !strcmp(k, "solve") || !strcmp(k, "sensitivity") ||
+         !strcmp(k, "statistics");
+}
+
+int coning_case_template(const coning_deck *d, const char *section,
+                         const char *analysis, const char *name,
+                         coning_deck **out, char **text, coning_err *err)
+{
   *out = NULL;
   if (text) *text = NULL;
   const coning_node *root = coning_deck_root(d);
-  const coning_node *run = coning_deck_get(d, "sweep.run");
+  char runpath[80];
+  snprintf(runpath, sizeof runpath, "%s.run", section);
+  const coning_node *run = coning_deck_get(d, runpath);
   sbuf b = {NULL, 0, 0, 0};
   char hdr[600];
   snprintf(hdr, sizeof hdr,
-           "# The deck every case of the sweep in %s starts from (its "
-           "sweep.run: is\n# this run:); each case then sets its swept paths. "
+           "# The deck every case of the %s in %s starts from (its "
+           "%s.run: is\n# this run:); each case then sets its own paths. "
            "Error positions\n# in a failed case refer to this file.\n",
-           coning_deck_file(d));
+           section, coning_deck_file(d), section);
   puts_(&b, hdr);
   puts_(&b, "{\n");
   size_t m = coning_node_size(root);
   int first = 1;
   for (size_t i = 0; i < m; i++) {
     const char *k = coning_node_key(root, i);
-    if (!strcmp(k, "sweep") || !strcmp(k, "analysis") || !strcmp(k, "run"))
+    if (!strcmp(k, section) || !strcmp(k, "sweep") || design_section(k) ||
+        !strcmp(k, "analysis") || !strcmp(k, "run"))
       continue;
     if (!first) puts_(&b, ",\n");
     first = 0;
@@ -1020,7 +1038,7 @@ int coning_sweep_template(const coning_sweep_plan *p, const coning_deck *d,
     emit(&b, coning_node_value(root, i), 1);
   }
   puts_(&b, first ? "  \"analysis\": " : ",\n  \"analysis\": ");
-  put_quoted(&b, p->analysis);
+  put_quoted(&b, analysis);
   if (run) {
     puts_(&b, ",\n  \"run\": ");
     emit(&b, run, 1);

@@ -11,15 +11,15 @@
  * M_zeta/I). Like the paper we neglect the slag's own inertia and the
  * centre-of-mass shift it causes. The slag build-up rate that gives a
  * target burnout coning angle is found by a Brent root search on full
- * integrations (coning_sc_pam_slag_rate). */
+ * integrations (coning_sc_pam_slag_rate, on coning_solve_root1). */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_roots.h>
 #include "coning/coning_sc.h"
 #include "coning/integrate.h"
+#include "coning/solve.h"
 
 typedef coning_sc_burn_params P;
 
@@ -124,7 +124,6 @@ int coning_sc_pam_slag_rate(const P *p, double theta_target, double rtol,
   if (!(x.w = coning_integ_alloc(&coning_model_pam_slag, &x.q, &o, err)))
     return err->code;
   int rc = CONING_OK;
-  gsl_root_fsolver *s = NULL;
   double lo = 0.0, flo = burnout_miss(lo, &x);
   if (x.rc) goto out;
   if (flo >= 0.0) {
@@ -141,7 +140,7 @@ int coning_sc_pam_slag_rate(const P *p, double theta_target, double rtol,
   hi *= 1.25;
   double fhi = burnout_miss(hi, &x);
   for (int k = 0; k < 60 && !x.rc && fhi < 0.0; k++)
-    lo = hi, hi *= 2.0, fhi = burnout_miss(hi, &x);
+    lo = hi, flo = fhi, hi *= 2.0, fhi = burnout_miss(hi, &x);
   if (x.rc) goto out;
   if (!(fhi >= 0.0)) {
     rc = coning_errf(err, CONING_ENUMERIC,
@@ -150,40 +149,22 @@ int coning_sc_pam_slag_rate(const P *p, double theta_target, double rtol,
                      hi, theta_target * 180 / M_PI);
     goto out;
   }
-  gsl_function fn = {burnout_miss, &x};
-  if (!(s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent))) {
-    rc = coning_errf(err, CONING_ENOMEM, "slag root search: out of memory");
-    goto out;
-  }
-  if (gsl_root_fsolver_set(s, &fn, lo, hi) != GSL_SUCCESS || x.rc) {
-    rc = x.rc ? x.rc
-              : coning_errf(err, CONING_EINTERNAL,
-                            "slag root search: bad bracket");
-    goto out;
-  }
-  int status = GSL_CONTINUE, it = 0;
   /* the miss is smooth and nearly linear in mdot: 1e2 iterations is ample;
-   * stop at a relative width a few times the integrator tolerance */
-  for (it = 0; it < 100 && status == GSL_CONTINUE; it++) {
-    if ((status = gsl_root_fsolver_iterate(s)) != GSL_SUCCESS) break;
-    if (x.rc) break;
-    status =
-        gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
-                               gsl_root_fsolver_x_upper(s), 0.0, 10.0 * rtol);
-  }
+   * stop at a relative width a few times the integrator tolerance. The
+   * bracket's values are passed on, so no end is integrated twice. */
+  coning_root1_opts ro = {lo, hi, flo, fhi, 0.0, 10.0 * rtol, 0.0, 100};
+  coning_root1_result rr;
+  rc = coning_solve_root1(burnout_miss, &x, &ro, &rr, err);
   if (x.rc) {
     rc = x.rc;
-  } else if (status != GSL_SUCCESS) {
-    rc = coning_errf(err, CONING_ENUMERIC,
-                     "slag root search: Brent did not converge (%s)",
-                     gsl_strerror(status));
+  } else if (rc) {
+    coning_err_prefix(err, "slag root search: ");
   } else {
-    *mdot_s = gsl_root_fsolver_root(s);
-    if (iterations) *iterations = it;
+    *mdot_s = rr.root;
+    if (iterations) *iterations = rr.iterations;
   }
 out:
   if (!rc && x.rc) rc = x.rc;
-  gsl_root_fsolver_free(s);
   coning_integ_free(x.w);
   return rc;
 }
