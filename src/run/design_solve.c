@@ -289,7 +289,11 @@ static int check(const coning_case *c, coning_err *err)
 
 static double to_x(const dvar *v, double u)
 {
-  return v->log ? exp(u) : u;
+  if (!v->log) return u;
+  /* the bounds themselves exactly (exp(log(5)) is 4.999...) */
+  if (u == log(v->lo)) return v->lo;
+  if (u == log(v->hi)) return v->hi;
+  return exp(u);
 }
 
 static double to_u(const dvar *v, double x)
@@ -561,14 +565,13 @@ static int run(coning_job *job, coning_err *err)
       char at[600];
       coning_node_where(D->deck, D->v[0].at, at, sizeof at);
       coning_errf(err, CONING_EINPUT,
-                  "%s: solve.vary.%s: %s does not reach its target %s %s in "
-                  "[%g, %g] %s (%s %.6g at min, %.6g at max): widen the "
-                  "bounds or change the target",
-                  at, D->v[0].path, D->r[0].name, S.t[0].text,
-                  S.t[0].converted ? "" : "", D->v[0].lo, D->v[0].hi,
-                  D->v[0].q->unit,
-                  S.t[0].log ? "ln(result/target)" : "result - target",
-                  fe[0], fe[1]);
+                  "%s: solve.vary.%s: %s does not reach its target %s "
+                  "within [%.6g, %.6g] %s: it is %.6g %s at min and %.6g at "
+                  "max, both on one side; widen the bounds or change the "
+                  "target",
+                  at, D->v[0].path, D->r[0].name, S.t[0].text, D->v[0].lo,
+                  D->v[0].hi, D->v[0].q->unit, S.ly[0], D->r[0].unit,
+                  S.ly[1]);
       coning_err_set_key(err, D->v[0].path);
     }
     /* the residual at the root: one more run unless it was the last */
