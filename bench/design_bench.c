@@ -137,8 +137,8 @@ int main(int argc, char **argv)
     medw[v] = wall[v][reps / 2], medc[v] = cpu[v][reps / 2];
     printf("design_bench: %-10s wall min/median/max %.3f/%.3f/%.3f s, cpu "
            "%.3f/%.3f/%.3f s\n",
-           name[v], wall[v][0], medw[v], wall[v][reps - 1], cpu[v][0],
-           medc[v], cpu[v][reps - 1]);
+           name[v], wall[v][0], medw[v], wall[v][reps - 1], cpu[v][0], medc[v],
+           cpu[v][reps - 1]);
   }
   qsort(tstat, (size_t)reps, sizeof(double), cmp);
   printf("design_bench: statistics computed in %.2g/%.2g/%.2g s "
@@ -147,7 +147,8 @@ int main(int argc, char **argv)
   for (int v = 1; v < 3; v++)
     printf("design_bench: %s / sweep: wall %+.1f %%, cpu %+.1f %% "
            "(medians)\n",
-           name[v], 100 * (medw[v] / medw[0] - 1), 100 * (medc[v] / medc[0] - 1));
+           name[v], 100 * (medw[v] / medw[0] - 1),
+           100 * (medc[v] / medc[0] - 1));
   for (int v = 0; v < 3; v++) {
     coning_case_release(&c[v]);
     coning_deck_free(d[v]);

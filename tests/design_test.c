@@ -64,8 +64,9 @@ static double res(coning_summary *s, const char *name)
 static const double *arr(coning_summary *s, const char *name, size_t *n)
 {
   static double buf[4096];
-  const cJSON *a =
-      cJSON_GetObjectItemCaseSensitive(coning_summary_results(s), name), *it;
+  const cJSON *a = cJSON_GetObjectItemCaseSensitive(coning_summary_results(s),
+                                                    name),
+              *it;
   if (cJSON_IsObject(a)) a = cJSON_GetObjectItemCaseSensitive(a, "value");
   *n = 0;
   cJSON_ArrayForEach(it, a) if (*n < 4096) buf[(*n)++] =
@@ -95,8 +96,8 @@ static void test_sensitivity(void)
    * sigma/a^2) */
   const double a = 0.4 * 7.853981634, k = 0.02, sg = 10;
   CHECK_REL(res(s, "d.tau1_eq19.parameters.kappa"), -a / (k * k), 1e-6);
-  CHECK_REL(res(s, "d.tau1_eq19.parameters.p"), 0.4 * (1 / k + 2 * sg / (a * a)),
-            1e-6);
+  CHECK_REL(res(s, "d.tau1_eq19.parameters.p"),
+            0.4 * (1 / k + 2 * sg / (a * a)), 1e-6);
   CHECK_REL(res(s, "elasticity.tau1_eq19.parameters.kappa"),
             -a / (k * k) * k / res(s, "value.tau1_eq19"), 1e-6);
   CHECK(res(s, "unchecked") == 0, "both steps agree");
@@ -128,9 +129,8 @@ static void test_sensitivity(void)
     char b[100];
     snprintf(b, sizeof b, "value.%s", nm[r]);
     const double V = res(s, b);
-    const double want =
-        (p * V * V + V - p) * I / ((I - c) * (I - c)) /
-        (3 * V * V - 2 * p * j * V - j);
+    const double want = (p * V * V + V - p) * I / ((I - c) * (I - c)) /
+                        (3 * V * V - 2 * p * j * V - j);
     snprintf(b, sizeof b, "d.%s.parameters.mu_r3sq", nm[r]);
     CHECK_REL(res(s, b), want, 1e-6);
   }
@@ -233,8 +233,7 @@ static void test_statistics(void)
   coning_err e;
   coning_summary *s, *w;
   /* the plain sweep: its draws and results, for comparison */
-  CHECK_OK(run_text(MOMENTS "analysis: sweep\n" MC_SWEEP
-                            "  results: [mu_p]\n",
+  CHECK_OK(run_text(MOMENTS "analysis: sweep\n" MC_SWEEP "  results: [mu_p]\n",
                     &w, &e),
            &e);
   size_t n;
@@ -244,8 +243,7 @@ static void test_statistics(void)
   CHECK(n == 2000, "2000 cases, got %zu", n);
   coning_summary_free(w);
 
-  CHECK_OK(run_text(MOMENTS "analysis: statistics\n" MC_SWEEP
-                            "statistics:\n"
+  CHECK_OK(run_text(MOMENTS "analysis: statistics\n" MC_SWEEP "statistics:\n"
                             "  results: [mu_p]\n"
                             "  quantiles: [0.05, 0.5, 0.95]\n"
                             "  exceed: { mu_p: \"3.4 rad/s\" }\n",
@@ -281,8 +279,7 @@ static void test_statistics(void)
   /* stop when the exceedance CI is 0.06 wide, checking every 50 cases:
    * the first batch boundary at which the Wilson interval of the sweep's
    * own first values is that narrow */
-  CHECK_OK(run_text(MOMENTS "analysis: statistics\n" MC_SWEEP
-                            "statistics:\n"
+  CHECK_OK(run_text(MOMENTS "analysis: statistics\n" MC_SWEEP "statistics:\n"
                             "  results: [mu_p]\n"
                             "  exceed: { mu_p: \"3.4 rad/s\" }\n"
                             "  stop: { mu_p.exceed: 0.06 }\n"
@@ -357,13 +354,15 @@ static void test_errors(void)
               "analysis: solve\n"
               "solve:\n"
               "  analysis: despin\n"
-              "  run: { mode: run, t_end: \"5 s\", t_win: \"1 s\", dt_out: \"0.05 s\", plots: "
+              "  run: { mode: run, t_end: \"5 s\", t_win: \"1 s\", dt_out: "
+              "\"0.05 s\", plots: "
               "false }\n"
               "  vary: { parameters.T_alpha: { min: \"-5 ft-lb\", max: \"-3 "
               "ft-lb\" } }\n"
               "  target: { outcome: 1 }\n",
-              CONING_EINPUT, "outcome: analysis despin reports this result as "
-                             "text",
+              CONING_EINPUT,
+              "outcome: analysis despin reports this result as "
+              "text",
               NULL);
   /* no convergence: two Brent iterations are not enough (exit 3) */
   expect_fail(MOMENTS "analysis: solve\n"
@@ -382,12 +381,12 @@ static void test_errors(void)
                       "parameters.sigma: { min: 1, max: 20 } }\n"
                       "  target: { tau1_eq19: 100 }\n",
               CONING_EINPUT, "1 targets for 2 unknowns", NULL);
-  expect_fail(MOMENTS "analysis: statistics\n" MC_SWEEP
-                      "statistics:\n"
+  expect_fail(MOMENTS "analysis: statistics\n" MC_SWEEP "statistics:\n"
                       "  results: [mu_p]\n"
                       "  stop: { mu_p.median: 0.1 }\n",
-              CONING_EINPUT, "statistics.stop.mu_p.median", "expected the "
-                                                            "statistic");
+              CONING_EINPUT, "statistics.stop.mu_p.median",
+              "expected the "
+              "statistic");
   expect_fail(MOMENTS "analysis: solve\n"
                       "solve:\n"
                       "  vary: { parameters.kappa: { min: 0.05, max: 0.01 } "

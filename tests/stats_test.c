@@ -74,8 +74,8 @@ static void test_normal(void)
     /* P(l <= B < u), B ~ Bin(n, p) */
     double exact = gsl_cdf_binomial_P((unsigned)(u - 1), ps[q], n) -
                    (l ? gsl_cdf_binomial_P((unsigned)(l - 1), ps[q], n) : 0);
-    CHECK(exact >= 0.95, "quantile %g: ranks [%zu, %zu] cover %g < 0.95",
-          ps[q], l, u, exact);
+    CHECK(exact >= 0.95, "quantile %g: ranks [%zu, %zu] cover %g < 0.95", ps[q],
+          l, u, exact);
     const double sd = sqrt(exact * (1 - exact) / R);
     CHECK_ABS((double)cq[q] / R, exact, 4 * sd + 1e-12);
   }
@@ -113,8 +113,8 @@ static void test_ranks(void)
           break;
       }
       CHECK(l == want_l && u == want_u,
-            "n %zu p %g: ranks [%zu, %zu], want [%zu, %zu]", n, p, l, u,
-            want_l, want_u);
+            "n %zu p %g: ranks [%zu, %zu], want [%zu, %zu]", n, p, l, u, want_l,
+            want_u);
     }
 }
 
@@ -167,12 +167,11 @@ static void test_small(void)
   /* too few samples for a 95 % interval on the 0.99 quantile: open */
   double v[10] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
   coning_stats_quantile(v, 10, 0.99, 0.95, &q);
-  CHECK(isnan(q.hi) && q.value > 9, "q0.99 of 10: no upper end, got %g",
-        q.hi);
+  CHECK(isnan(q.hi) && q.value > 9, "q0.99 of 10: no upper end, got %g", q.hi);
   coning_stats_quantile(v, 10, 0.5, 0.95, &q);
   CHECK(q.value == 5.5 && q.lo == 2 && q.hi == 9,
-        "median of 1..10: 5.5 in [X(2), X(9)], got %g [%g, %g]", q.value,
-        q.lo, q.hi);
+        "median of 1..10: 5.5 in [X(2), X(9)], got %g [%g, %g]", q.value, q.lo,
+        q.hi);
 }
 
 int main(void)

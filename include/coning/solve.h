@@ -93,7 +93,7 @@ typedef struct {
   size_t n;
   const double *lo, *hi;
   double size_tol;
-  double step; /* initial simplex step in u (0: 0.3) */
+  double step;  /* initial simplex step in u (0: 0.3) */
   int max_iter; /* 0: 500 */
 } coning_min_opts;
 

@@ -64,8 +64,8 @@ int coning_solve_root1(double (*f)(double x, void *ctx), void *ctx,
                        "end (f(%g) = %g, f(%g) = %g)",
                        o->lo, c.flo, o->hi, c.fhi);
   /* an end that is a root already */
-  if (c.flo == 0.0 || (o->ftol > 0 && fabs(c.flo) <= o->ftol &&
-                       fabs(c.flo) <= fabs(c.fhi))) {
+  if (c.flo == 0.0 ||
+      (o->ftol > 0 && fabs(c.flo) <= o->ftol && fabs(c.flo) <= fabs(c.fhi))) {
     r->root = o->lo, r->f = c.flo;
     return CONING_OK;
   }
@@ -152,8 +152,10 @@ static int mr_eval(mr_ctx *c, const gsl_vector *x, gsl_vector *f, gsl_matrix *J)
   int cached = c->have_cache && !memcmp(c->pts, c->cx, n * sizeof *c->cx);
   size_t np = 0;
   double *first = c->pts;
-  if (cached) first = c->pts + n; /* only the perturbed points */
-  else np = 1;
+  if (cached)
+    first = c->pts + n; /* only the perturbed points */
+  else
+    np = 1;
   const double h_rel = c->o->h_rel > 0 ? c->o->h_rel : 1e-4;
   const double xs = c->o->xscale > 0 ? c->o->xscale : 1.0;
   double hstep[64];
@@ -279,14 +281,13 @@ int coning_solve_roots(coning_solve_batch_fn fn, void *ctx,
   if (c.rc)
     rc = c.rc;
   else if (status != GSL_SUCCESS)
-    rc = coning_errf(err, CONING_ENUMERIC,
-                     "root search: no convergence after %d iterations (%s)%s",
-                     it,
-                     status == GSL_CONTINUE ? "iteration limit"
-                                            : gsl_strerror(status),
-                     hit ? "; the last point is on a bound: the targets are "
-                           "probably not reachable within the bounds"
-                         : "");
+    rc = coning_errf(
+        err, CONING_ENUMERIC,
+        "root search: no convergence after %d iterations (%s)%s", it,
+        status == GSL_CONTINUE ? "iteration limit" : gsl_strerror(status),
+        hit ? "; the last point is on a bound: the targets are "
+              "probably not reachable within the bounds"
+            : "");
 out:
   gsl_multiroot_fdfsolver_free(s);
   gsl_vector_free(xv);
@@ -312,8 +313,8 @@ typedef struct {
 static void to_x(const coning_min_opts *o, const gsl_vector *u, double *x)
 {
   for (size_t i = 0; i < o->n; i++)
-    x[i] =
-        o->lo[i] + (o->hi[i] - o->lo[i]) * 0.5 * (1 + sin(gsl_vector_get(u, i)));
+    x[i] = o->lo[i] +
+           (o->hi[i] - o->lo[i]) * 0.5 * (1 + sin(gsl_vector_get(u, i)));
 }
 
 static double mm_f(const gsl_vector *u, void *p)
@@ -377,11 +378,10 @@ int coning_solve_min(coning_solve_batch_fn fn, void *ctx,
   if (c.rc)
     rc = c.rc;
   else if (status != GSL_SUCCESS)
-    rc = coning_errf(err, CONING_ENUMERIC,
-                     "minimum search: no convergence after %d iterations (%s)",
-                     it,
-                     status == GSL_CONTINUE ? "iteration limit"
-                                            : gsl_strerror(status));
+    rc = coning_errf(
+        err, CONING_ENUMERIC,
+        "minimum search: no convergence after %d iterations (%s)", it,
+        status == GSL_CONTINUE ? "iteration limit" : gsl_strerror(status));
 out:
   gsl_multimin_fminimizer_free(s);
   gsl_vector_free(u);

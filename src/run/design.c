@@ -14,8 +14,8 @@
 
 #include "design_impl.h"
 
-int design_err(const design *D, coning_err *err, const coning_node *n,
-               int code, const char *key, const char *fmt, ...)
+int design_err(const design *D, coning_err *err, const coning_node *n, int code,
+               const char *key, const char *fmt, ...)
 {
   char msg[CONING_ERR_MSG - 300], at[600];
   va_list ap;
@@ -44,8 +44,7 @@ static int in_keys(const char *k, const char *const *keys)
 }
 
 int design_open(design *D, const coning_case *c, const coning_job *job,
-                const char *section, const char *const *keys,
-                coning_err *err)
+                const char *section, const char *const *keys, coning_err *err)
 {
   memset(D, 0, sizeof *D);
   D->job = job;
@@ -175,10 +174,9 @@ int design_add_var(design *D, const char *path, const coning_node *at,
         if (tab[i].section == sec && tab[i].type == CONING_REAL)
           names[m++] = tab[i].key;
     const char *near = names ? coning_nearest(k, names) : NULL;
-    int rc = design_err(D, err, at, CONING_EINPUT, path,
-                        "not a parameter of %s%s%s%s", what,
-                        near ? " (did you mean '" : "", near ? near : "",
-                        near ? "'?)" : "");
+    int rc = design_err(
+        D, err, at, CONING_EINPUT, path, "not a parameter of %s%s%s%s", what,
+        near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
     free(names);
     return rc;
   }
@@ -220,8 +218,7 @@ int design_add_result(design *D, const char *name, const coning_node *at,
 
 /* ---- the evaluator ------------------------------------------------------ */
 
-const char *design_result_names(const coning_summary *s, char *buf,
-                                size_t len)
+const char *design_result_names(const coning_summary *s, char *buf, size_t len)
 {
   size_t k = 0;
   buf[0] = '\0';
@@ -265,9 +262,8 @@ static int eval_case(void *vctx, size_t j, coning_err *err)
   for (size_t i = 0; !rc && i < D->nv; i++) {
     const double v = e->x[j * D->nv + i];
     /* a plain number is SI; exact, so the case is at x bit for bit */
-    if ((rc = coning_deck_set_path(cd, D->v[i].path,
-                                   coning_format_exact(v, buf, sizeof buf),
-                                   err)))
+    if ((rc = coning_deck_set_path(
+             cd, D->v[i].path, coning_format_exact(v, buf, sizeof buf), err)))
       coning_err_prefix(err, "%s = %s: ", D->v[i].path, buf);
   }
   if (!rc && !(s = coning_summary_alloc()))
@@ -280,8 +276,7 @@ static int eval_case(void *vctx, size_t j, coning_err *err)
       const cJSON *v = cJSON_IsObject(it)
                            ? cJSON_GetObjectItemCaseSensitive(it, "value")
                            : NULL;
-      const cJSON *un =
-          v ? cJSON_GetObjectItemCaseSensitive(it, "unit") : NULL;
+      const cJSON *un = v ? cJSON_GetObjectItemCaseSensitive(it, "unit") : NULL;
       if (v && (cJSON_IsNumber(v) || cJSON_IsNull(v))) {
         y[m] = cJSON_IsNumber(v) ? v->valuedouble : NAN;
         snprintf(e->unit[j * D->nr + m], 64, "%s",
@@ -306,8 +301,8 @@ static int eval_case(void *vctx, size_t j, coning_err *err)
   return rc;
 }
 
-int design_eval(design *D, size_t npts, const double *x, double *y,
-                int *status, coning_err *err_j, coning_err *err)
+int design_eval(design *D, size_t npts, const double *x, double *y, int *status,
+                coning_err *err_j, coning_err *err)
 {
   eval_ctx e = {D, x, y, status, err_j, -1, 0, NULL, NULL};
   e.names = calloc(2048, 1);

@@ -47,8 +47,8 @@ typedef struct {
 
 /* An error about key at node n: "file:line:col: key: message" with the
  * fields set (n NULL: the section). Returns code. */
-int design_err(const design *D, coning_err *err, const coning_node *n,
-               int code, const char *key, const char *fmt, ...)
+int design_err(const design *D, coning_err *err, const coning_node *n, int code,
+               const char *key, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 6, 7)))
 #endif
@@ -57,8 +57,7 @@ int design_err(const design *D, coning_err *err, const coning_node *n,
 /* Check the section's keys (keys: NULL-terminated), read `analysis:`,
  * `run:` and `threads:`, build the case template. */
 int design_open(design *D, const coning_case *c, const coning_job *job,
-                const char *section, const char *const *keys,
-                coning_err *err);
+                const char *section, const char *const *keys, coning_err *err);
 void design_close(design *D);
 
 /* Add unknown `path` (node at: its key or item) and read its value in the
@@ -76,11 +75,10 @@ int design_number(const design *D, const coning_node *n, const char *key,
  * gives results y[j * nr + m] (the results' own units). status[j] is each
  * case's code (err_j[j] its error, may be NULL). A result a case does not
  * report, or reports as text, is an input error naming it (returned). */
-int design_eval(design *D, size_t npts, const double *x, double *y,
-                int *status, coning_err *err_j, coning_err *err);
+int design_eval(design *D, size_t npts, const double *x, double *y, int *status,
+                coning_err *err_j, coning_err *err);
 
 /* Its results' names, for messages ("a, b, c"). */
-const char *design_result_names(const coning_summary *s, char *buf,
-                                size_t len);
+const char *design_result_names(const coning_summary *s, char *buf, size_t len);
 
 #endif

@@ -20,11 +20,11 @@ typedef struct {
   double step, check;
 } sens;
 
-static const char *const keys[] = {"analysis", "run",   "threads", "parameters",
-                                   "results",  "step",  "check",   NULL};
+static const char *const keys[] = {"analysis", "run",  "threads", "parameters",
+                                   "results",  "step", "check",   NULL};
 
-static int read_pos(design *D, const coning_node *n, const char *key,
-                    double lo, double hi, double *v, coning_err *err)
+static int read_pos(design *D, const coning_node *n, const char *key, double lo,
+                    double hi, double *v, coning_err *err)
 {
   const char *t = coning_node_text(n);
   char *end = NULL;
@@ -103,8 +103,8 @@ static int by_elasticity(const void *a, const void *b)
 {
   const row *p = a, *q = b;
   if (p->m != q->m) return p->m < q->m ? -1 : 1;
-  double ea = isfinite(p->e) ? fabs(p->e) : -1, eb = isfinite(q->e) ? fabs(q->e)
-                                                                      : -1;
+  double ea = isfinite(p->e) ? fabs(p->e) : -1,
+         eb = isfinite(q->e) ? fabs(q->e) : -1;
   return ea > eb ? -1 : ea < eb ? 1 : (p->i > q->i) - (p->i < q->i);
 }
 
@@ -117,8 +117,7 @@ static int tornado(sens *S, const row *rows, coning_err *err)
   char title[300];
   fig.title = coning_plot_title(D->job->c->model->name,
                                 "sensitivities (elasticities, ranked)",
-                                coning_deck_file(D->deck), title,
-                                sizeof title);
+                                coning_deck_file(D->deck), title, sizeof title);
   /* a bar per parameter, largest on top: a filled box from 0 to the
    * elasticity, its label the parameter (the legend lists them in rank
    * order); the plot module draws polygons, not categorical axes */
@@ -149,8 +148,8 @@ static int tornado(sens *S, const row *rows, coning_err *err)
       emax = fmax(emax, fabs(e));
       double y = (double)(nb - r); /* rank 1 on top */
       double *x5 = bx + (m * nb) * 9 + r * 5, *y5 = by + (m * nb) * 9 + r * 5;
-      double xs[5] = {0, e, e, 0, 0}, ys[5] = {y - 0.35, y - 0.35, y + 0.35,
-                                              y + 0.35, y - 0.35};
+      double xs[5] = {0, e, e, 0, 0},
+             ys[5] = {y - 0.35, y - 0.35, y + 0.35, y + 0.35, y - 0.35};
       memcpy(x5, xs, sizeof xs);
       memcpy(y5, ys, sizeof ys);
       for (int q = 0; q < 4; q++)
@@ -158,9 +157,9 @@ static int tornado(sens *S, const row *rows, coning_err *err)
       snprintf(lab[m * nb + r], sizeof lab[0], "%zu %.120s (%.3g)", r + 1,
                D->v[w->i].path, w->e);
       /* green raises the result, orange lowers it */
-      p->series[p->nseries++] = (coning_series){
-          x5, y5, 5, lab[m * nb + r],
-          e >= 0 ? CONING_PLOT_FILL : CONING_PLOT_FILL_WARN};
+      p->series[p->nseries++] =
+          (coning_series){x5, y5, 5, lab[m * nb + r],
+                          e >= 0 ? CONING_PLOT_FILL : CONING_PLOT_FILL_WARN};
     }
     p->series[p->nseries++] =
         (coning_series){ox, oy, no, NULL, CONING_PLOT_COLOR(1)};
@@ -258,7 +257,8 @@ static int run(coning_job *job, coning_err *err)
     snprintf(nm, sizeof nm, "value.%s", D->r[m].name);
     coning_summary_result(s, nm, y[m], D->r[m].unit, "at the deck's point");
   }
-  coning_summary_result(s, "model_runs", (double)np, "1", "1 + 4 per parameter");
+  coning_summary_result(s, "model_runs", (double)np, "1",
+                        "1 + 4 per parameter");
   coning_summary_result(s, "unchecked", (double)nbad, "1",
                         "derivatives whose two steps disagree by more than "
                         "sensitivity.check (relative): a noisy result or a "

@@ -41,10 +41,9 @@ typedef struct {
   coning_err last_err; /* a failed case's error */
 } solve;
 
-static const char *const keys[] = {"analysis", "run",      "threads",
-                                   "vary",     "target",   "minimize",
-                                   "maximize", "xtol",     "max_iter",
-                                   "step",     NULL};
+static const char *const keys[] = {"analysis", "run",      "threads",  "vary",
+                                   "target",   "minimize", "maximize", "xtol",
+                                   "max_iter", "step",     NULL};
 
 static void solve_free(solve *S)
 {
@@ -59,12 +58,12 @@ static void solve_free(solve *S)
   free(S->lerr);
 }
 
-static int parse_var(solve *S, const char *path, const coning_node *spec,
-                     coning_err *err)
+static int parse_var(solve *S, const char *path, const coning_node *keyn,
+                     const coning_node *spec, coning_err *err)
 {
   design *D = &S->D;
   static const char *const vk[] = {"min", "max", "start", "scale", NULL};
-  int rc = design_add_var(D, path, spec, err);
+  int rc = design_add_var(D, path, keyn, err);
   if (rc) return rc;
   dvar *x = &D->v[D->nv - 1];
   char key[300];
@@ -80,8 +79,10 @@ static int parse_var(solve *S, const char *path, const coning_node *spec,
       ok |= !strcmp(k, vk[j]);
     if (!ok)
       return design_err(D, err, coning_node_keynode(spec, i), CONING_EINPUT,
-                        key, "unknown key '%s' (expected min, max, start, "
-                        "scale)", k);
+                        key,
+                        "unknown key '%s' (expected min, max, start, "
+                        "scale)",
+                        k);
   }
   const coning_node *nmin = coning_node_get(spec, "min"),
                     *nmax = coning_node_get(spec, "max"),
@@ -214,8 +215,9 @@ static int parse(solve *S, const coning_case *c, const coning_job *job,
                       "expected a map of deck paths to their bounds, e.g. "
                       "parameters.c: { min: 1, max: 100 }");
   for (size_t i = 0; i < coning_node_size(vary); i++)
-    if ((rc = parse_var(S, coning_node_key(vary, i), coning_node_value(vary, i),
-                        err)))
+    if ((rc = parse_var(S, coning_node_key(vary, i),
+                        coning_node_keynode(vary, i),
+                        coning_node_value(vary, i), err)))
       return rc;
   const coning_node *tg = coning_node_get(sec, "target"),
                     *mn = coning_node_get(sec, "minimize"),
@@ -353,7 +355,8 @@ static int residuals(void *vctx, size_t npts, const double *u, double *f,
   solve *S = vctx;
   design *D = &S->D;
   const size_t nv = D->nv, nr = D->nr;
-  if (log_grow(S, npts)) return coning_errf(err, CONING_ENOMEM, "out of memory");
+  if (log_grow(S, npts))
+    return coning_errf(err, CONING_ENOMEM, "out of memory");
   double *x = S->lx + S->nlog * nv, *y = S->ly + S->nlog * nr;
   int *st = S->lst + S->nlog;
   coning_err *ej = calloc(npts, sizeof *ej);
@@ -443,11 +446,11 @@ static int write_log(solve *S, coning_err *err)
   char lab[400];
   fputs("run,phase", f);
   for (size_t i = 0; i < D->nv; i++)
-    fprintf(f, ",%s", coning_csv_label(D->v[i].path, D->v[i].q->unit, lab,
-                                       sizeof lab));
+    fprintf(f, ",%s",
+            coning_csv_label(D->v[i].path, D->v[i].q->unit, lab, sizeof lab));
   for (size_t m = 0; m < D->nr; m++)
-    fprintf(f, ",%s", coning_csv_label(D->r[m].name, D->r[m].unit, lab,
-                                       sizeof lab));
+    fprintf(f, ",%s",
+            coning_csv_label(D->r[m].name, D->r[m].unit, lab, sizeof lab));
   for (size_t m = 0; m < D->nr; m++)
     fprintf(f, ",%s_%s", S->mode == MODE_ROOT ? "residual" : "objective",
             D->r[m].name);
@@ -502,10 +505,9 @@ static void summarise(solve *S, const double *x, const double *f, int ok,
       snprintf(nm, sizeof nm, "target.%s", D->r[m].name);
       coning_summary_result(s, nm, S->t[m].value, D->r[m].unit, NULL);
       snprintf(nm, sizeof nm, "residual.%s", D->r[m].name);
-      coning_summary_result(s, nm, f ? f[m] : NAN,
-                            S->t[m].log ? "1" : D->r[m].unit,
-                            S->t[m].log ? "ln(result/target)"
-                                        : "result - target");
+      coning_summary_result(
+          s, nm, f ? f[m] : NAN, S->t[m].log ? "1" : D->r[m].unit,
+          S->t[m].log ? "ln(result/target)" : "result - target");
     }
   }
   coning_summary_result(s, "iterations", iterations, "1", method);
@@ -558,20 +560,25 @@ static int run(coning_job *job, coning_err *err)
     coning_root1_result r;
     S.phase = "brent";
     rc = coning_solve_root1(one, &oc, &o, &r, err);
-    if (oc.rc) rc = oc.rc; /* the case's own error says more */
+    if (oc.rc)
+      rc = oc.rc; /* the case's own error says more */
+    else if (rc == CONING_ENUMERIC)
+      coning_err_prefix(err, "solve: ");
     iterations = r.iterations;
     u[0] = isfinite(r.root) ? r.root : 0.5 * (r.lo + r.hi);
     if (rc == CONING_EINPUT && !oc.rc) {
       char at[600];
       coning_node_where(D->deck, D->v[0].at, at, sizeof at);
+      const char *ru = D->r[0].unit;
+      const int nou = !ru[0] || !strcmp(ru, "1");
       coning_errf(err, CONING_EINPUT,
                   "%s: solve.vary.%s: %s does not reach its target %s "
-                  "within [%.6g, %.6g] %s: it is %.6g %s at min and %.6g at "
-                  "max, both on one side; widen the bounds or change the "
+                  "within [%.6g, %.6g] %s: it is %.6g%s%s at min and %.6g%s%s "
+                  "at max, both on one side; widen the bounds or change the "
                   "target",
                   at, D->v[0].path, D->r[0].name, S.t[0].text, D->v[0].lo,
-                  D->v[0].hi, D->v[0].q->unit, S.ly[0], D->r[0].unit,
-                  S.ly[1]);
+                  D->v[0].hi, D->v[0].q->unit, S.ly[0], nou ? "" : " ",
+                  nou ? "" : ru, S.ly[1], nou ? "" : " ", nou ? "" : ru);
       coning_err_set_key(err, D->v[0].path);
     }
     /* the residual at the root: one more run unless it was the last */

@@ -39,9 +39,9 @@ typedef struct {
 } sres;
 
 typedef struct {
-  size_t m;    /* result */
-  int stat;    /* 0 mean, 1 sd, 2 exceed, 3 quantile */
-  size_t q;    /* quantile index */
+  size_t m; /* result */
+  int stat; /* 0 mean, 1 sd, 2 exceed, 3 quantile */
+  size_t q; /* quantile index */
   double width;
   const coning_node *at;
   char key[200];
@@ -70,19 +70,18 @@ typedef struct {
   size_t batch;
   /* per case */
   size_t n;
-  double *y;   /* n * nr */
-  int *st;     /* status (-1: not run) */
+  double *y; /* n * nr */
+  int *st;   /* status (-1: not run) */
   char (*emsg)[256];
   char (*unit)[64]; /* nr: unit reported by a case (first good one) */
 } stats;
 
-static const char *const keys[] = {"results",  "confidence", "quantiles",
-                                   "exceed",   "interval",   "stop",
-                                   "batch",    NULL};
+static const char *const keys[] = {"results", "confidence", "quantiles",
+                                   "exceed",  "interval",   "stop",
+                                   "batch",   NULL};
 
 static int serr(const stats *S, coning_err *err, const coning_node *n,
-                const char *key, const char *fmt, const char *a,
-                const char *b)
+                const char *key, const char *fmt, const char *a, const char *b)
 {
   char at[600];
   if (!n) n = coning_deck_get(S->deck, "statistics");
@@ -92,8 +91,7 @@ static int serr(const stats *S, coning_err *err, const coning_node *n,
     coning_err_set_where(err, coning_deck_file(S->deck), coning_node_line(n),
                          coning_node_col(n));
   } else {
-    coning_errf(err, CONING_EINPUT, "%s: %s: ", coning_deck_file(S->deck),
-                key);
+    coning_errf(err, CONING_EINPUT, "%s: %s: ", coning_deck_file(S->deck), key);
   }
   size_t l = strlen(err->msg);
   snprintf(err->msg + l, sizeof err->msg - l, fmt, a ? a : "", b ? b : "");
@@ -121,8 +119,8 @@ static int find_result(const stats *S, const char *name)
   return -1;
 }
 
-static int num(const stats *S, const coning_node *n, const char *key,
-               double lo, double hi, double *v, coning_err *err)
+static int num(const stats *S, const coning_node *n, const char *key, double lo,
+               double hi, double *v, coning_err *err)
 {
   const char *t = coning_node_text(n);
   char *end = NULL;
@@ -139,8 +137,7 @@ static int add_result(stats *S, const char *name, const coning_node *at,
                       coning_err *err)
 {
   if (find_result(S, name) >= 0)
-    return serr(S, err, at, "statistics.results", "%s given twice", name,
-                NULL);
+    return serr(S, err, at, "statistics.results", "%s given twice", name, NULL);
   sres *nr = realloc(S->r, (S->nr + 1) * sizeof *nr);
   if (!nr) return coning_errf(err, CONING_ENOMEM, "out of memory");
   S->r = nr;
@@ -177,8 +174,7 @@ static int parse(stats *S, const coning_case *c, const coning_job *job,
   if (rc) return rc;
   if (!coning_deck_get(d, "sweep.random"))
     return serr(S, err, coning_deck_get(d, "sweep"), "sweep.random",
-                "expected random: distributions to draw from%s%s", NULL,
-                NULL);
+                "expected random: distributions to draw from%s%s", NULL, NULL);
   char name[600];
   snprintf(name, sizeof name, "%s (statistics case)", coning_deck_file(d));
   if ((rc = coning_sweep_template(S->plan, d, name, &S->tmpl, NULL, err)))
@@ -215,8 +211,7 @@ static int parse(stats *S, const coning_case *c, const coning_job *job,
   } else if (coning_sweep_plan_results(S->plan)) {
     const char *const *w = coning_sweep_plan_results(S->plan);
     for (size_t i = 0; w[i]; i++)
-      if ((rc = add_result(S, w[i], coning_deck_get(d, "sweep.results"),
-                           err)))
+      if ((rc = add_result(S, w[i], coning_deck_get(d, "sweep.results"), err)))
         return rc;
   } else {
     return serr(S, err, sec, "statistics.results",
@@ -228,8 +223,7 @@ static int parse(stats *S, const coning_case *c, const coning_job *job,
       (rc = num(S, n, "statistics.confidence", 0.5, 1, &S->conf, err)))
     return rc;
   if ((n = coning_node_get(sec, "quantiles"))) {
-    if (coning_node_kind_of(n) != CONING_NODE_SEQ ||
-        coning_node_size(n) > MAXQ)
+    if (coning_node_kind_of(n) != CONING_NODE_SEQ || coning_node_size(n) > MAXQ)
       return serr(S, err, n, "statistics.quantiles",
                   "expected a list of at most 16 probabilities in (0, 1)%s%s",
                   NULL, NULL);
@@ -326,8 +320,8 @@ static int parse(stats *S, const coning_case *c, const coning_job *job,
           if (S->qp[j] == p) w->q = j;
         if (w->q == MAXQ)
           return serr(S, err, w->at, w->key,
-                      "quantile %s is not among statistics.quantiles%s",
-                      st + 1, NULL);
+                      "quantile %s is not among statistics.quantiles%s", st + 1,
+                      NULL);
       } else
         return serr(S, err, w->at, w->key,
                     "expected the statistic mean, sd, exceed or qP (P in "
@@ -367,9 +361,9 @@ static int run_case(void *vctx, size_t k, coning_err *err)
     cJSON *res = coning_summary_results(s);
     for (size_t m = 0; m < S->nr; m++) {
       const cJSON *it = cJSON_GetObjectItemCaseSensitive(res, S->r[m].name);
-      const cJSON *v =
-          cJSON_IsObject(it) ? cJSON_GetObjectItemCaseSensitive(it, "value")
-                             : NULL;
+      const cJSON *v = cJSON_IsObject(it)
+                           ? cJSON_GetObjectItemCaseSensitive(it, "value")
+                           : NULL;
       if (v && cJSON_IsNumber(v)) {
         y[m] = v->valuedouble;
         if (!S->unit[m][0]) {
@@ -438,8 +432,7 @@ static int cmp_d(const void *a, const void *b)
 }
 
 /* Statistics of result m over cases [0, n): finite values only. */
-static void compute(const stats *S, size_t m, size_t n, double *buf,
-                    sstat *o)
+static void compute(const stats *S, size_t m, size_t n, double *buf, sstat *o)
 {
   size_t k = 0, ex = 0;
   const sres *r = &S->r[m];
@@ -464,10 +457,14 @@ static void compute(const stats *S, size_t m, size_t n, double *buf,
 static const coning_ci *stop_ci(const stoprule *w, const sstat *o)
 {
   switch (w->stat) {
-  case 0: return &o->mean;
-  case 1: return &o->sd;
-  case 2: return &o->p;
-  default: return &o->q[w->q];
+  case 0:
+    return &o->mean;
+  case 1:
+    return &o->sd;
+  case 2:
+    return &o->p;
+  default:
+    return &o->q[w->q];
   }
 }
 
@@ -542,8 +539,8 @@ static int plot_result(stats *S, size_t m, const double *sorted, size_t n,
   if (nb < 5) nb = 5;
   if (nb > 60) nb = 60;
   if (!(span > 0)) span = fabs(sorted[0]) > 0 ? 1e-6 * fabs(sorted[0]) : 1;
-  double *hx = calloc(2 * nb + 3, sizeof *hx), *hy = calloc(2 * nb + 3,
-                                                          sizeof *hy);
+  double *hx = calloc(2 * nb + 3, sizeof *hx),
+         *hy = calloc(2 * nb + 3, sizeof *hy);
   double *ex = calloc(2 * n, sizeof *ex), *ey = calloc(2 * n, sizeof *ey);
   size_t *cnt = calloc(nb, sizeof *cnt);
   if (!hx || !hy || !ex || !ey || !cnt) {
@@ -579,8 +576,7 @@ static int plot_result(stats *S, size_t m, const double *sorted, size_t n,
   char what[300];
   snprintf(what, sizeof what, "Monte Carlo %s, %zu cases", r->name, n);
   fig.title = coning_plot_title(S->job->c->model->name, what,
-                                coning_deck_file(S->deck), title,
-                                sizeof title);
+                                coning_deck_file(S->deck), title, sizeof title);
   coning_panel *p = &fig.panel[0];
   p->title = "histogram";
   p->xlabel = xl;
@@ -690,8 +686,8 @@ static int run(coning_job *job, coning_err *err)
     S.st[k] = -1;
   coning_sweep_opts so;
   memset(&so, 0, sizeof so);
-  so.nthreads = coning_sweep_threads(job->nthreads > 0 ? job->nthreads
-                                                       : S.threads);
+  so.nthreads =
+      coning_sweep_threads(job->nthreads > 0 ? job->nthreads : S.threads);
   so.cancel = job->cancel;
   so.label = "statistics";
   /* without a stopping rule the whole sample is one batch */
@@ -760,9 +756,9 @@ static int run(coning_job *job, coning_err *err)
                         "of which computing the statistics");
   coning_summary_result_text(s, "case_analysis",
                              coning_sweep_plan_analysis(S.plan));
-  coning_summary_result_text(s, "interval", S.method == CONING_CI_WILSON
-                                                ? "wilson"
-                                                : "clopper_pearson");
+  coning_summary_result_text(s, "interval",
+                             S.method == CONING_CI_WILSON ? "wilson"
+                                                          : "clopper_pearson");
   for (size_t m = 0; m < S.nr; m++) {
     const sres *r = &S.r[m];
     char nm[300];
@@ -773,8 +769,7 @@ static int run(coning_job *job, coning_err *err)
            "sample sd, chi-square CI (exact for a normal result)");
     for (size_t q = 0; q < S.nq; q++) {
       char st[64], b[40];
-      snprintf(st, sizeof st, "q%s",
-               coning_format_exact(S.qp[q], b, sizeof b));
+      snprintf(st, sizeof st, "q%s", coning_format_exact(S.qp[q], b, sizeof b));
       put_ci(s, r->name, st, &o[m].q[q], r->unit,
              "quantile (type 7), order-statistics CI");
     }
