@@ -85,7 +85,8 @@ static void test_roots(void)
   coning_err e;
   coning_err_clear(&e);
   double lo[2] = {0, 0}, hi[2] = {3, 3}, ftol[2] = {1e-12, 1e-12};
-  coning_roots_opts o = {2, lo, hi, ftol, 0, 1e-7, 0, 0};
+  coning_roots_opts o = {
+      .n = 2, .lo = lo, .hi = hi, .ftol = ftol, .h_rel = 1e-7};
   double x[2] = {1, 0.5}, f[2];
   coning_roots_result r;
   int n = 0;
@@ -96,7 +97,8 @@ static void test_roots(void)
   CHECK(r.nevals == n, "evaluations counted: %d vs %d", r.nevals, n);
   /* the root outside the box [0, 1]^2: stalls on the bound, ENUMERIC */
   double hi1[2] = {1, 1};
-  coning_roots_opts ob = {2, lo, hi1, ftol, 0, 1e-7, 0, 30};
+  coning_roots_opts ob = {
+      .n = 2, .lo = lo, .hi = hi1, .ftol = ftol, .h_rel = 1e-7, .max_iter = 30};
   double xb[2] = {0.5, 0.2};
   int rc = coning_solve_roots(circle, &n, &ob, xb, f, &r, &e);
   CHECK(rc == CONING_ENUMERIC, "root outside the bounds: %d %s", rc, e.msg);
@@ -123,14 +125,16 @@ static void test_min(void)
   /* a simplex size of 1e-7 in u (x = 2 sin u near the minimum: x to
    * ~1e-7); much below sqrt(eps) the values at its vertices are equal to
    * rounding and it cannot shrink further (docs/design.md) */
-  coning_min_opts o = {2, lo, hi, 1e-7, 0, 2000};
+  coning_min_opts o = {
+      .n = 2, .lo = lo, .hi = hi, .size_tol = 1e-7, .max_iter = 2000};
   CHECK_OK(coning_solve_min(bowl, NULL, &o, x, &fm, &it, &e), &e);
   CHECK_ABS(x[0], 1.0, 1e-6);
   CHECK_ABS(x[1], -0.5, 1e-6);
   CHECK_ABS(fm, 3.0, 1e-12);
   /* the minimum on a bound: y >= 0 gives (1, 0), f = 3.25 */
   double lo2[2] = {-2, 0}, x2[2] = {0, 1};
-  coning_min_opts o2 = {2, lo2, hi, 1e-7, 0, 4000};
+  coning_min_opts o2 = {
+      .n = 2, .lo = lo2, .hi = hi, .size_tol = 1e-7, .max_iter = 4000};
   CHECK_OK(coning_solve_min(bowl, NULL, &o2, x2, &fm, &it, &e), &e);
   CHECK_ABS(x2[0], 1.0, 1e-6);
   /* at the bound the sin map is flat (x - lo ~ (hi - lo) du^2/4): the

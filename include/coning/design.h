@@ -15,6 +15,7 @@
  *     # or  minimize: NAME  /  maximize: NAME  (gsl_multimin in the bounds)
  *     xtol: 1e-6              # relative tolerance on the unknowns
  *     max_iter: 50
+ *     step: 1e-4              # Jacobian step, relative (on ln x absolute)
  *
  *   analysis: sensitivity     # derivatives at the deck's point
  *   sensitivity:

@@ -60,7 +60,15 @@ typedef int (*coning_solve_batch_fn)(void *ctx, size_t npts, const double *x,
  * nearest bound, so a root outside shows as a stalled search at a bound).
  * The Jacobian is by forward differences, step h_rel * max(|x|, xscale),
  * its n points evaluated as one batch; the point evaluated last is cached,
- * so the hybrid method's f and df calls at one x cost one evaluation. */
+ * so the hybrid method's f and df calls at one x cost one evaluation. A
+ * batch is therefore a new point alone (f), a new point followed by its n
+ * perturbed points (f and J), or the n perturbed points of the point
+ * evaluated last (J there): npts 1, n + 1 or n. */
+enum {
+  CONING_ROOTS_HYBRIDSJ = 0, /* Powell's hybrid, trust region (default) */
+  CONING_ROOTS_GNEWTON = 1   /* Newton with a line search on |f|^2 */
+};
+
 typedef struct {
   size_t n;
   const double *lo, *hi; /* n bounds */
@@ -68,9 +76,11 @@ typedef struct {
                             (0: no residual test for that i) ... */
   double xtol;           /* ... or when the step |dx_i| <= xtol |x_i|
                             (gsl_multiroot_test_delta) off the bounds */
-  double h_rel;          /* forward-difference step (0: 1e-4) */
+  double h_rel;          /* forward-difference step (0: 1e-4) ... */
+  const double *h_abs;   /* ... or n absolute steps (NULL: h_rel) */
   double xscale;         /* smallest |x| for the step (0: 1) */
   int max_iter;          /* solver iterations (0: 50) */
+  int method;            /* CONING_ROOTS_* */
 } coning_roots_opts;
 
 typedef struct {

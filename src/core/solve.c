@@ -163,7 +163,8 @@ static int mr_eval(mr_ctx *c, const gsl_vector *x, gsl_vector *f, gsl_matrix *J)
     for (size_t j = 0; j < n; j++) {
       double *p = c->pts + (j + 1) * n;
       memcpy(p, c->pts, n * sizeof *p);
-      double h = h_rel * fmax(fabs(c->pts[j]), xs);
+      double h =
+          c->o->h_abs ? c->o->h_abs[j] : h_rel * fmax(fabs(c->pts[j]), xs);
       /* step inward at the upper bound */
       if (p[j] + h > c->o->hi[j]) h = -h;
       p[j] += h;
@@ -235,8 +236,10 @@ int coning_solve_roots(coning_solve_batch_fn fn, void *ctx,
   c.cx = malloc(n * sizeof *c.cx);
   c.cf = malloc(n * sizeof *c.cf);
   gsl_vector *xv = gsl_vector_alloc(n);
-  gsl_multiroot_fdfsolver *s =
-      gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, n);
+  gsl_multiroot_fdfsolver *s = gsl_multiroot_fdfsolver_alloc(
+      o->method == CONING_ROOTS_GNEWTON ? gsl_multiroot_fdfsolver_gnewton
+                                        : gsl_multiroot_fdfsolver_hybridsj,
+      n);
   int rc = CONING_OK;
   if (!c.pts || !c.vals || !c.cx || !c.cf || !xv || !s) {
     rc = coning_errf(err, CONING_ENOMEM, "root search: out of memory");

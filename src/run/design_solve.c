@@ -530,10 +530,11 @@ static int run(coning_job *job, coning_err *err)
   const size_t nv = D->nv, nr = D->nr;
   double *u = calloc(nv, sizeof *u), *x = calloc(nv, sizeof *x),
          *f = calloc(nr, sizeof *f), *lo = calloc(nv, sizeof *lo),
-         *hi = calloc(nv, sizeof *hi), *ftol = calloc(nr, sizeof *ftol);
+         *hi = calloc(nv, sizeof *hi), *ftol = calloc(nr, sizeof *ftol),
+         *hstep = calloc(nv, sizeof *hstep);
   int ok = 0, iterations = 0;
   const char *method = "";
-  if (!u || !x || !f || !lo || !hi || !ftol) {
+  if (!u || !x || !f || !lo || !hi || !ftol || !hstep) {
     rc = coning_errf(err, CONING_ENOMEM, "out of memory");
     goto done;
   }
@@ -604,6 +605,12 @@ static int run(coning_job *job, coning_err *err)
     memset(&o, 0, sizeof o);
     o.n = nv, o.lo = lo, o.hi = hi, o.ftol = ftol;
     o.xtol = S.xtol, o.h_rel = S.step, o.max_iter = S.max_iter;
+    /* the step relative to each unknown: on ln x that is absolute */
+    for (size_t i = 0; i < nv; i++)
+      hstep[i] = D->v[i].log
+                     ? S.step
+                     : S.step * fmax(fabs(u[i]), fabs(hi[i] - lo[i]) * 1e-6);
+    o.h_abs = hstep;
     coning_roots_result r;
     S.phase = "hybridsj";
     rc = coning_solve_roots(residuals, &S, &o, u, f, &r, err);
@@ -641,6 +648,7 @@ done:
   free(lo);
   free(hi);
   free(ftol);
+  free(hstep);
   solve_free(&S);
   return rc;
 }

@@ -582,7 +582,8 @@ static int plot_result(stats *S, size_t m, const double *sorted, size_t n,
   p->xlabel = xl;
   p->ylabel = "density";
   p->series[p->nseries++] = (coning_series){hx, hy, k, NULL, CONING_PLOT_FILL};
-  p->series[p->nseries++] = (coning_series){hx, hy, k, NULL, 0};
+  p->series[p->nseries++] =
+      (coning_series){hx, hy, k, NULL, CONING_PLOT_COLOR(1)};
   double lx[2], ly[2] = {0, 1};
   coning_panel *q = &fig.panel[1];
   q->title = "empirical CDF";

@@ -4,7 +4,8 @@
  * ln(cycle-mean cone) over `fit` cycles, coning/rate.h), curves of them in
  * parallel (coning/sweep_map.h), the sign changes theta_T and theta_E
  * (Illinois regula falsi in ln theta) and the Newton search for the
- * interface dissipation (c, rho-bar) that puts them at given angles. The
+ * interface dissipation (c, rho-bar) that puts them at given angles (on
+ * coning_solve_roots, coning/solve.h). The
  * analyses cone_sweep and cr_map use it. */
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +16,7 @@
 
 #include "coning/aec_sim.h"
 #include "coning/rate.h"
+#include "coning/solve.h"
 #include "coning/sweep_map.h"
 
 #define PI  3.14159265358979323846
@@ -402,14 +404,28 @@ int coning_aec_sim_with_cr(const coning_aec_params *p, double c, double rho_bar,
   return coning_aec_derive(out, err);
 }
 
+/* The search is coning_solve_roots (GSL's globally convergent Newton,
+ * gnewton) on F = ln(theta/target) over (ln c, ln rho-bar), its forward-
+ * difference Jacobian at a step of 0.02 in both (2 %: the roots are good to
+ * rtol_theta = 1e-4, so the Jacobian to ~1 %, plenty for Newton). What
+ * stays here is what only this search knows: each point is two threshold
+ * searches by simulation, run in parallel, and each starts from a guess,
+ * the last base point's roots shifted by the change the last Jacobian
+ * predicts. */
 typedef struct {
   const coning_aec_params *p;
   const coning_aec_sim_opts *o;
-  double lc[3], lr[3]; /* the three points: x, x + h e1, x + h e2 */
+  int nthreads;
+  double target[2];
   double guess[2];     /* initial-angle guesses for theta_T, theta_E */
+  double lc[3], lr[3]; /* this batch's points */
   double theta0[3][2];
   coning_aec_sim_point at[3][2];
-  unsigned long nsim[6];
+  unsigned long nsim[6], nsim_total;
+  /* the last point evaluated on its own (not a Jacobian column) */
+  double bx[2], btheta0[2], bF[2], J[2][2];
+  coning_aec_sim_point bat[2];
+  int have_base, have_J;
 } fit_ctx;
 
 static int fit_case(void *vctx, size_t k, coning_err *err)
@@ -426,21 +442,68 @@ static int fit_case(void *vctx, size_t k, coning_err *err)
   return rc;
 }
 
-static int fit_eval(fit_ctx *x, int npts, int nthreads, coning_err *err)
+static int fit_batch(void *vctx, size_t npts, const double *u, double *f,
+                     coning_err *err)
 {
+  fit_ctx *x = vctx;
+  /* npts 2: the Jacobian's columns at the base (same guesses as it); else
+   * a new base first: guesses from the last one */
+  const int base = npts != 2;
+  if (base && x->have_base && x->have_J)
+    for (int k = 0; k < 2; k++)
+      x->guess[k] = x->btheta0[k] * exp(x->J[k][0] * (u[0] - x->bx[0]) +
+                                        x->J[k][1] * (u[1] - x->bx[1]));
+  for (size_t pt = 0; pt < npts; pt++)
+    x->lc[pt] = u[2 * pt], x->lr[pt] = u[2 * pt + 1];
   int st[6];
   coning_sweep_opts so;
   memset(&so, 0, sizeof so);
-  so.nthreads = nthreads;
+  so.nthreads = x->nthreads;
   memset(x->nsim, 0, sizeof x->nsim);
-  int rc = coning_sweep_map((size_t)(2 * npts), fit_case, x, &so, st, err);
+  int rc = coning_sweep_map(2 * npts, fit_case, x, &so, st, err);
   if (rc) return rc;
-  for (int k = 0; k < 2 * npts; k++)
+  for (size_t k = 0; k < 2 * npts; k++) {
+    x->nsim_total += x->nsim[k];
     if (st[k] != CONING_OK)
       return coning_errf(err, st[k],
                          "cone_sweep fit: a threshold search failed at c = %g, "
                          "rho-bar = %g",
                          exp(x->lc[k / 2]), exp(x->lr[k / 2]));
+  }
+  for (size_t pt = 0; pt < npts; pt++)
+    for (int kind = 0; kind < 2; kind++) {
+      const coning_aec_sim_point *a = &x->at[pt][kind];
+      double v = x->o->rotor_cone ? a->cone_mid_rotor : a->cone_mid;
+      double F = log(v / x->target[kind]);
+      if (!isfinite(F))
+        return coning_errf(err, CONING_ENUMERIC,
+                           "cone_sweep fit: at c = %g N m s/rad, rho-bar = %g "
+                           "the simulation shows no threshold/equilibrium "
+                           "pair near %g/%g deg; start nearer (fit_c0, "
+                           "fit_rho_bar0)",
+                           exp(x->lc[pt]), exp(x->lr[pt]),
+                           x->target[0] / DEG, x->target[1] / DEG);
+      f[2 * pt + kind] = F;
+    }
+  const size_t c0 = base ? 1 : 0; /* first Jacobian column in the batch */
+  if (base) {
+    x->bx[0] = u[0], x->bx[1] = u[1];
+    for (int k = 0; k < 2; k++) {
+      x->btheta0[k] = x->theta0[0][k];
+      x->bat[k] = x->at[0][k];
+      x->bF[k] = f[k];
+    }
+    x->have_base = 1;
+  }
+  if (npts >= 2) {
+    for (int j = 0; j < 2; j++) {
+      const double *uj = u + 2 * (c0 + (size_t)j);
+      const double h = uj[j] - x->bx[j];
+      for (int k = 0; k < 2; k++)
+        x->J[k][j] = (f[2 * (c0 + (size_t)j) + (size_t)k] - x->bF[k]) / h;
+    }
+    x->have_J = 1;
+  }
   return CONING_OK;
 }
 
@@ -460,66 +523,32 @@ int coning_aec_sim_fit(const coning_aec_params *p, double theta_T,
   memset(&x, 0, sizeof x);
   x.p = p;
   x.o = o;
-  double lc = log(c0), lr = log(rho_bar0);
+  x.nthreads = nthreads;
+  x.target[0] = theta_T, x.target[1] = theta_E;
   x.guess[0] = theta_T, x.guess[1] = theta_E;
-  /* FD step in ln c, ln rho-bar: 2 %; the roots are good to rtol_theta
-   * (1e-4), so the Jacobian to ~1 %, plenty for Newton */
-  const double h = 0.02;
-  const double ftol = 2.0 * o->rtol_theta; /* on |ln theta - ln target| */
-  unsigned long nsim = 0;
-  int rc;
-  for (int it = 0; it < 20; it++) {
-    x.lc[0] = lc, x.lr[0] = lr;
-    x.lc[1] = lc + h, x.lr[1] = lr;
-    x.lc[2] = lc, x.lr[2] = lr + h;
-    if ((rc = fit_eval(&x, 3, nthreads, err))) return rc;
-    for (int k = 0; k < 6; k++)
-      nsim += x.nsim[k];
-    double F[3][2];
-    int ok = 1;
-    for (int pt = 0; pt < 3; pt++)
-      for (int kind = 0; kind < 2; kind++) {
-        const coning_aec_sim_point *a = &x.at[pt][kind];
-        double v = o->rotor_cone ? a->cone_mid_rotor : a->cone_mid;
-        F[pt][kind] = log(v / (kind ? theta_E : theta_T));
-        if (!isfinite(F[pt][kind])) ok = 0;
-      }
-    if (!ok)
-      return coning_errf(err, CONING_ENUMERIC,
-                         "cone_sweep fit: at c = %g N m s/rad, rho-bar = %g "
-                         "the simulation shows no threshold/equilibrium pair "
-                         "near %g/%g deg; start nearer (fit_c0, "
-                         "fit_rho_bar0)",
-                         exp(lc), exp(lr), theta_T / DEG, theta_E / DEG);
-    if (fabs(F[0][0]) < ftol && fabs(F[0][1]) < ftol) {
-      *c = exp(lc), *rho_bar = exp(lr);
-      r->theta0_T = x.theta0[0][0], r->theta0_E = x.theta0[0][1];
-      r->theta_T = x.at[0][0].cone_mid, r->theta_E = x.at[0][1].cone_mid;
-      r->theta_T_rotor = x.at[0][0].cone_mid_rotor;
-      r->theta_E_rotor = x.at[0][1].cone_mid_rotor;
-      r->nsim = nsim;
-      return CONING_OK;
-    }
-    /* Newton step J d = -F, J by forward differences */
-    double J00 = (F[1][0] - F[0][0]) / h, J01 = (F[2][0] - F[0][0]) / h;
-    double J10 = (F[1][1] - F[0][1]) / h, J11 = (F[2][1] - F[0][1]) / h;
-    double det = J00 * J11 - J01 * J10;
-    if (!(fabs(det) > 0))
-      return coning_errf(err, CONING_ENUMERIC,
-                         "cone_sweep fit: singular Jacobian at c = %g, "
-                         "rho-bar = %g",
-                         exp(lc), exp(lr));
-    double dc = (-F[0][0] * J11 + F[0][1] * J01) / det;
-    double dr = (-F[0][1] * J00 + F[0][0] * J10) / det;
-    double big = fmax(fabs(dc), fabs(dr));
-    if (big > 0.7) dc *= 0.7 / big, dr *= 0.7 / big; /* at most x2 a step */
-    lc += dc, lr += dr;
-    /* next guesses: this point's roots shifted by the predicted change */
-    x.guess[0] = x.theta0[0][0] * exp(J00 * dc + J01 * dr);
-    x.guess[1] = x.theta0[0][1] * exp(J10 * dc + J11 * dr);
-  }
-  return coning_errf(err, CONING_ENUMERIC,
-                     "cone_sweep fit: no convergence in 20 Newton steps "
-                     "(last c = %g, rho-bar = %g)",
-                     exp(lc), exp(lr));
+  double u[2] = {log(c0), log(rho_bar0)}, f[2];
+  /* on |ln theta - ln target| */
+  const double ftol[2] = {2.0 * o->rtol_theta, 2.0 * o->rtol_theta};
+  const double h[2] = {0.02, 0.02}, lo[2] = {-700, -700}, hi[2] = {700, 700};
+  coning_roots_opts ro;
+  memset(&ro, 0, sizeof ro);
+  ro.n = 2, ro.lo = lo, ro.hi = hi, ro.ftol = ftol, ro.h_abs = h;
+  ro.max_iter = 20, ro.method = CONING_ROOTS_GNEWTON;
+  coning_roots_result rr;
+  int rc = coning_solve_roots(fit_batch, &x, &ro, u, f, &rr, err);
+  if (rc == CONING_ENUMERIC && strncmp(err->msg, "cone_sweep fit", 14) != 0)
+    return coning_errf(err, CONING_ENUMERIC,
+                       "cone_sweep fit: no convergence in %d Newton steps "
+                       "(last c = %g, rho-bar = %g; %s)",
+                       rr.iterations, exp(u[0]), exp(u[1]), err->msg);
+  if (rc) return rc;
+  /* the solution is the last base point (GSL's x, at which f was last
+   * evaluated on its own) */
+  *c = exp(u[0]), *rho_bar = exp(u[1]);
+  r->theta0_T = x.btheta0[0], r->theta0_E = x.btheta0[1];
+  r->theta_T = x.bat[0].cone_mid, r->theta_E = x.bat[1].cone_mid;
+  r->theta_T_rotor = x.bat[0].cone_mid_rotor;
+  r->theta_E_rotor = x.bat[1].cone_mid_rotor;
+  r->nsim = x.nsim_total;
+  return CONING_OK;
 }

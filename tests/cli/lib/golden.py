@@ -19,7 +19,8 @@ with a key twice in one object (a section written twice) adds the leaf
 "(duplicate keys)", which no golden file holds: it is always a failure.
 
 Left out, because they are not results of the computation: wall-clock
-times (keys `wall_s`, `wall`, and cr_map's `*_map_time`), the tool
+times (keys `wall_s`, `wall`, `wall_*` such as the statistics analysis's
+`wall_statistics`, and cr_map's `*_map_time`), the tool
 `version`, `deck` (the path the deck was given as) and `doc` (a result's
 description text).
 
@@ -35,7 +36,7 @@ import os
 import re
 import sys
 
-SKIP = re.compile(r"^(wall|wall_s|version|deck|doc)$|_map_time$")
+SKIP = re.compile(r"^(wall|wall_s|version|deck|doc)$|^wall_|_map_time$")
 
 
 def leaves(node, path, out):
