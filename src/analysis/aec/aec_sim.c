@@ -481,8 +481,8 @@ static int fit_batch(void *vctx, size_t npts, const double *u, double *f,
                            "the simulation shows no threshold/equilibrium "
                            "pair near %g/%g deg; start nearer (fit_c0, "
                            "fit_rho_bar0)",
-                           exp(x->lc[pt]), exp(x->lr[pt]),
-                           x->target[0] / DEG, x->target[1] / DEG);
+                           exp(x->lc[pt]), exp(x->lr[pt]), x->target[0] / DEG,
+                           x->target[1] / DEG);
       f[2 * pt + kind] = F;
     }
   const size_t c0 = base ? 1 : 0; /* first Jacobian column in the batch */
