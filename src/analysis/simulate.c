@@ -13,7 +13,6 @@
 #include <string.h>
 #include <cjson/cJSON.h>
 #include "coning/analysis.h"
-#include "coning/history.h"
 #include "coning/plot.h"
 #include "coning/rate.h"
 
@@ -42,8 +41,6 @@ static const coning_param settings[] = {
         "limit, e.g. 30 deg for small-angle equations; 0: never)"),
 };
 
-enum { PLOT_CAP = 1 << 18 }; /* samples kept for plots before thinning */
-
 typedef struct {
   const coning_case *c;
   const sim_settings *s;
@@ -53,11 +50,12 @@ typedef struct {
   double *row; /* t + outputs, display units */
   double *out; /* outputs, SI */
   size_t nout;
-  /* plot history: t + plotted outputs */
-  coning_history *ph;
-  double prow[8];
+  /* plotted outputs, decimated as they stream (memory independent of the
+   * run's length; peaks kept) */
+  coning_plot_decim *pd;
   size_t npl;
   int pl[8];
+  double prow[8];
   coning_rate *rate;
   double *first, *last, *mx, *mn;
   size_t nsamp;
@@ -102,11 +100,10 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   if (x->rate)
     coning_rate_add(x->rate, t, x->out[m->cone_output],
                     x->out[m->phase_output]);
-  if (x->ph) {
-    x->prow[0] = t;
+  if (x->pd) {
     for (size_t j = 0; j < x->npl; j++)
-      x->prow[1 + j] = x->row[1 + x->pl[j]];
-    coning_history_add(x->ph, x->prow);
+      x->prow[j] = x->row[1 + x->pl[j]];
+    coning_plot_decim_add(x->pd, t, x->prow);
   }
   if (x->job->progress && x->nsamp % (size_t)x->s->progress_every == 0)
     x->job->progress(x->job->progress_ctx, t / x->s->run.t_end, "simulate");
@@ -136,8 +133,8 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
   char ttl[200];
   fig.title =
       coning_plot_title(m->name, "histories", deck_file(x->c), ttl, sizeof ttl);
-  const size_t pn = coning_history_n(x->ph);
-  double *cols = coning_history_columns(x->ph, NULL);
+  const size_t cap = coning_plot_decim_cap(x->pd);
+  double *cols = malloc(2 * cap * x->npl * sizeof *cols);
   if (!cols) return coning_errf(err, CONING_ENOMEM, "plot: out of memory");
   char labels[8][96];
   for (size_t j = 0; j < x->npl && j < CONING_PLOT_MAX_PANELS; j++) {
@@ -146,7 +143,9 @@ static int write_plots(sim_ctx *x, coning_outdir *o, coning_err *err)
     p->xlabel = "t (s)";
     p->ylabel = labels[j];
     p->title = m->outputs[x->pl[j]].doc;
-    p->series[0] = (coning_series){cols, cols + (1 + j) * pn, pn, NULL, 0};
+    double *xs = cols + 2 * j * cap, *ys = xs + cap;
+    const size_t n = coning_plot_decim_get(x->pd, j, xs, ys);
+    p->series[0] = (coning_series){xs, ys, n, NULL, 0};
     p->nseries = 1;
   }
   int rc = coning_plot_write(&fig, o, "histories", err);
@@ -287,7 +286,8 @@ static int sim_run(coning_job *job, coning_err *err)
       if (!pl) pl = first4;
       for (size_t j = 0; pl[j] >= 0 && j < 6; j++)
         if ((size_t)pl[j] < m->noutputs) x.pl[x.npl++] = pl[j];
-      if (!(x.ph = coning_history_alloc(1 + x.npl, PLOT_CAP, 0))) {
+      if (x.npl && !(x.pd = coning_plot_decim_alloc(
+                         x.npl, CONING_PLOT_DECIM_BINS, o.t0, o.t_end))) {
         rc = coning_errf(err, CONING_ENOMEM, "out of memory");
         goto out;
       }
@@ -302,7 +302,7 @@ static int sim_run(coning_job *job, coning_err *err)
   /* whatever happened, keep what was computed */
   cJSON *js =
       cJSON_AddObjectToObject(coning_summary_json(job->summary), "integrator");
-  cJSON_AddStringToObject(js, "method", o.method);
+  cJSON_AddStringToObject(js, "method", st.method ? st.method : o.method);
   cJSON_AddNumberToObject(js, "rtol", o.rtol);
   cJSON_AddNumberToObject(js, "atol", o.atol);
   cJSON_AddNumberToObject(js, "steps", (double)st.steps);
@@ -329,8 +329,7 @@ static int sim_run(coning_job *job, coning_err *err)
     x.csv = NULL;
   }
   if (!rc && x.rate) rc = rate_outputs(&x, job, err);
-  if (!rc && x.ph && coning_history_n(x.ph) > 1)
-    rc = write_plots(&x, job->out, err);
+  if (!rc && x.pd && x.nsamp > 1) rc = write_plots(&x, job->out, err);
   if (irc) {
     *err = ierr;
     rc = irc;
@@ -339,7 +338,7 @@ out:
   coning_csv_discard(x.csv);
   coning_integ_free(w);
   coning_rate_free(x.rate);
-  coning_history_free(x.ph);
+  coning_plot_decim_free(x.pd);
   free(buf);
   return rc;
 }
