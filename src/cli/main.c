@@ -553,9 +553,10 @@ static int cmd_run(cli_args *a, int mpi, int rank, int size, coning_case *c,
                    int *signo_out, coning_err *err)
 {
   const char *an = c->analysis->name;
-  /* only the sweep analysis resumes and splits work across ranks */
+  /* the sweep and statistics analyses journal their cases and resume;
+   * only the sweep splits work across ranks */
   const int is_sweep = !strcmp(an, "sweep");
-  if (a->resume && !is_sweep)
+  if (a->resume && !is_sweep && strcmp(an, "statistics"))
     return coning_errf(err, CONING_EINPUT,
                        "--resume continues a killed sweep; analysis \"%s\" "
                        "has nothing to resume (run it again without "

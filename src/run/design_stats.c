@@ -11,11 +11,17 @@
  * cases of the full one. Every case's drawn values are written beside its
  * results (DIR/cases.csv); the estimates to DIR/statistics.csv and the
  * summary; a histogram and an empirical CDF per result (stats_NAME.png).
- * Syntax: coning/design.h, docs/design.md. */
+ * With an output directory every finished case is a line of
+ * DIR/statistics_journal.jsonl in the sweep journal's format (flushed and
+ * fsync'ed, coning_sweep_journal_*): `--resume` reads it back, checks it
+ * was written by this very deck (the plan hash) and runs only the missing
+ * cases. Syntax: coning/design.h, docs/design.md. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cjson/cJSON.h>
 #include <omp.h>
@@ -73,8 +79,13 @@ typedef struct {
   double *y; /* n * nr */
   int *st;   /* status (-1: not run) */
   char (*emsg)[256];
-  char (*unit)[64]; /* nr: unit reported by a case (first good one) */
+  char (*unit)[64];    /* nr: unit reported by a case (first good one) */
+  unsigned char *skip; /* n: journaled by an earlier run (--resume) */
+  FILE *journal;
+  size_t nresumed;
 } stats;
+
+#define STATS_JOURNAL "statistics_journal.jsonl"
 
 static const char *const keys[] = {"results", "confidence", "quantiles",
                                    "exceed",  "interval",   "stop",
@@ -109,6 +120,8 @@ static void stats_free(stats *S)
   free(S->st);
   free(S->emsg);
   free(S->unit);
+  free(S->skip);
+  if (S->journal) fclose(S->journal);
   memset(S, 0, sizeof *S);
 }
 
@@ -425,6 +438,161 @@ static int convert_limits(stats *S, coning_err *err)
   return CONING_OK;
 }
 
+/* ---- the journal ----------------------------------------------------- */
+
+/* Case k as a sweep journal record: its results by name, with units. */
+static cJSON *make_record(stats *S, size_t k)
+{
+  cJSON *r = cJSON_CreateObject();
+  if (!r) return NULL;
+  cJSON_AddNumberToObject(r, "case", (double)k);
+  cJSON_AddBoolToObject(r, "ok", S->st[k] == CONING_OK);
+  if (S->st[k] != CONING_OK) {
+    cJSON_AddStringToObject(r, "code", coning_err_name(S->st[k]));
+    cJSON_AddStringToObject(r, "error", S->emsg[k][0] ? S->emsg[k] : "failed");
+    return r;
+  }
+  cJSON *num = cJSON_AddArrayToObject(r, "r");
+  cJSON_AddArrayToObject(r, "t");
+  for (size_t m = 0; m < S->nr; m++) {
+    char un[64];
+#pragma omp critical(stats_unit)
+    snprintf(un, sizeof un, "%s", S->unit[m]);
+    const double v = S->y[k * S->nr + m];
+    cJSON *row = cJSON_CreateArray();
+    cJSON_AddItemToArray(row, cJSON_CreateString(S->r[m].name));
+    cJSON_AddItemToArray(row, cJSON_CreateString(un));
+    cJSON_AddItemToArray(row, isfinite(v) ? cJSON_CreateNumber(v)
+                                          : cJSON_CreateNull());
+    cJSON_AddItemToArray(num, row);
+  }
+  return r;
+}
+
+static int journal_line(FILE *f, const cJSON *rec, coning_err *err)
+{
+  char *t = rec ? coning_sweep_journal_text(rec) : NULL;
+  if (!t) return coning_errf(err, CONING_ENOMEM, "out of memory");
+  int bad = fputs(t, f) < 0 || fputc('\n', f) == EOF || fflush(f) != 0;
+  cJSON_free(t);
+  /* on disk before the next case is trusted to it (survives SIGKILL) */
+  if (!bad && fsync(fileno(f)) != 0 && errno != EINVAL) bad = 1;
+  if (bad)
+    return coning_errf(err, CONING_EIO, "statistics: writing the journal: %s",
+                       strerror(errno));
+  return CONING_OK;
+}
+
+static int case_done(void *vctx, size_t j, int status,
+                     const coning_err *case_err, coning_err *err)
+{
+  (void)status;
+  (void)case_err;
+  batch_ctx *b = vctx;
+  stats *S = b->S;
+  if (!S->journal) return CONING_OK;
+  cJSON *r = make_record(S, b->k0 + j);
+  int rc = journal_line(S->journal, r, err);
+  cJSON_Delete(r);
+  return rc;
+}
+
+/* A journaled record back into the case's slots. */
+static void take_record(stats *S, size_t k, const cJSON *rec)
+{
+  S->skip[k] = 1;
+  S->nresumed++;
+  if (!cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(rec, "ok"))) {
+    const cJSON *c = cJSON_GetObjectItemCaseSensitive(rec, "code");
+    const cJSON *e = cJSON_GetObjectItemCaseSensitive(rec, "error");
+    S->st[k] = cJSON_IsString(c) &&
+                       !strcmp(c->valuestring, coning_err_name(CONING_EINPUT))
+                   ? CONING_EINPUT
+                   : CONING_ENUMERIC;
+    snprintf(S->emsg[k], sizeof S->emsg[k], "%.255s",
+             cJSON_IsString(e) ? e->valuestring : "failed");
+    return;
+  }
+  S->st[k] = CONING_OK;
+  const cJSON *row;
+  cJSON_ArrayForEach(row, cJSON_GetObjectItemCaseSensitive(rec, "r"))
+  {
+    const cJSON *nm = cJSON_GetArrayItem(row, 0),
+                *un = cJSON_GetArrayItem(row, 1),
+                *v = cJSON_GetArrayItem(row, 2);
+    int m = cJSON_IsString(nm) ? find_result(S, nm->valuestring) : -1;
+    if (m < 0) continue;
+    S->y[k * S->nr + (size_t)m] = cJSON_IsNumber(v) ? v->valuedouble : NAN;
+    if (!S->unit[m][0] && cJSON_IsString(un) && un->valuestring[0])
+      snprintf(S->unit[m], 64, "%s", un->valuestring);
+  }
+}
+
+/* Open DIR/statistics_journal.jsonl: fresh (a header line), or with
+ * job->resume the killed run's, read back first (a torn last line cut). */
+static int journal_open(stats *S, coning_err *err)
+{
+  coning_outdir *o = S->job->out;
+  int rc = coning_outdir_ensure(o, err);
+  if (rc) return rc;
+  char path[4096], hs[32];
+  const unsigned long long hash = coning_sweep_plan_hash(S->plan, S->deck);
+  snprintf(hs, sizeof hs, "%016llx", hash);
+  coning_outdir_file(o, STATS_JOURNAL, path, sizeof path);
+  long good = 0;
+  if (S->job->resume) {
+    FILE *f = fopen(path, "rb");
+    if (!f)
+      return coning_errf(err, CONING_EINPUT,
+                         "statistics: --resume: no %s in %s to resume",
+                         STATS_JOURNAL, coning_outdir_path(o));
+    size_t len = 0, cap = 1 << 16;
+    char *buf = malloc(cap);
+    while (buf) {
+      len += fread(buf + len, 1, cap - len, f);
+      if (len < cap) break;
+      char *nb = realloc(buf, cap *= 2);
+      if (!nb) free(buf);
+      buf = nb;
+    }
+    fclose(f);
+    cJSON **rec = calloc(S->n, sizeof *rec);
+    size_t end = 0;
+    rc = !buf || !rec ? coning_errf(err, CONING_ENOMEM, "out of memory")
+                      : coning_sweep_journal_parse(buf, len, path, hs, S->n,
+                                                   rec, &end, err);
+    free(buf);
+    for (size_t k = 0; rec && k < S->n; k++) {
+      if (!rc && rec[k]) take_record(S, k, rec[k]);
+      cJSON_Delete(rec[k]);
+    }
+    free(rec);
+    if (rc) return rc;
+    good = (long)end;
+  }
+  if ((rc = coning_outdir_direct(o, STATS_JOURNAL, S->job->resume, path,
+                                 sizeof path, err)))
+    return rc;
+  if (S->job->resume && good > 0) {
+    if (truncate(path, good) != 0)
+      return coning_errf(err, CONING_EIO, "%s: cannot truncate: %s", path,
+                         strerror(errno));
+    S->journal = fopen(path, "ab");
+  } else {
+    S->journal = fopen(path, "wb");
+    if (S->journal) {
+      cJSON *h = coning_sweep_journal_header(hash, S->n);
+      rc = journal_line(S->journal, h, err);
+      cJSON_Delete(h);
+      if (rc) return rc;
+    }
+  }
+  if (!S->journal)
+    return coning_errf(err, CONING_EIO, "%s: cannot open the journal: %s", path,
+                       strerror(errno));
+  return CONING_OK;
+}
+
 static int cmp_d(const void *a, const void *b)
 {
   double x = *(const double *)a, y = *(const double *)b;
@@ -503,7 +671,10 @@ static int write_cases(stats *S, size_t n, coning_err *err)
       coning_sweep_plan_value(S->plan, k, i, buf, sizeof buf, &v);
       cell(f, v);
     }
-    fputs(S->st[k] == CONING_OK ? ",ok" : ",failed", f);
+    fputs(S->st[k] == CONING_OK ? ",ok"
+          : S->st[k] < 0        ? ",missing"
+                                : ",failed",
+          f);
     for (size_t m = 0; m < S->nr; m++)
       cell(f, S->y[k * S->nr + m]);
     fputc(',', f);
@@ -679,12 +850,20 @@ static int run(coning_job *job, coning_err *err)
   S.unit = calloc(S.nr, sizeof *S.unit);
   o = calloc(S.nr, sizeof *o);
   buf = malloc(S.n * sizeof *buf);
-  if (!S.y || !S.st || !S.emsg || !S.unit || !o || !buf) {
+  S.skip = calloc(S.n, 1);
+  if (!S.y || !S.st || !S.emsg || !S.unit || !o || !buf || !S.skip) {
     rc = coning_errf(err, CONING_ENOMEM, "out of memory");
     goto done;
   }
   for (size_t k = 0; k < S.n; k++)
     S.st[k] = -1;
+  if (job->resume && !job->out) {
+    rc = coning_errf(err, CONING_EINPUT,
+                     "statistics: --resume needs the output directory of the "
+                     "killed run (--out DIR)");
+    goto done;
+  }
+  if (job->out && (rc = journal_open(&S, err))) goto done;
   coning_sweep_opts so;
   memset(&so, 0, sizeof so);
   so.nthreads =
@@ -699,6 +878,8 @@ static int run(coning_job *job, coning_err *err)
   while (done_n < S.n) {
     size_t m1 = done_n + batch < S.n ? done_n + batch : S.n;
     batch_ctx bc = {&S, done_n};
+    so.skip = S.skip + done_n; /* journaled by the killed run */
+    so.done = case_done;
     rc = coning_sweep_map(m1 - done_n, run_batch_case, &bc, &so, NULL, err);
     done_n = m1;
     if (rc) break;
@@ -748,6 +929,8 @@ static int run(coning_job *job, coning_err *err)
                         "failed cases (left out of the statistics; their "
                         "errors are in cases.csv)");
   coning_summary_result(s, "samples_max", (double)S.n, "1", "sweep.samples");
+  coning_summary_result(s, "nresumed", (double)S.nresumed, "1",
+                        "cases read back from the journal (--resume)");
   coning_summary_result(s, "confidence", S.conf, "1", NULL);
   coning_summary_result(s, "width_reached", reached, "1",
                         "every statistics.stop width reached");

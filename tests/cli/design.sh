@@ -8,7 +8,9 @@
 #   - a search that runs out of iterations: exit 3, solve.csv with every
 #     run and summary.json with the last iterate kept;
 #   - a statistics run whose CI width is not reached: exit 3, cases.csv
-#     with every case's drawn values kept;
+#     with every case's drawn values kept; a killed one (its journal cut
+#     mid-line) resumed gives the uninterrupted run's files byte for byte,
+#     a foreign journal is refused;
 #   - the golden record (checked against this build by golden_summaries.sh)
 #     has the generic solve's (c, rho-bar) of examples/design/aec_cr_fit.yaml
 #     within 1e-3 of cone_sweep's built-in fit (its targets are met to 2e-4
@@ -93,6 +95,31 @@ grep -q "widths were not reached in sweep.samples = 120" "$W/mc.err" ||
 head -1 "$W/mc/cases.csv" | grep -q '^case,parameters.p_rad_per_s,status,mu_p_rad_per_s,error$' ||
   fail "cases.csv header: $(head -1 "$W/mc/cases.csv")"
 [ -f "$W/mc/stats_mu_p.png" ] || fail "no histogram/ECDF plot"
+
+# resume: a journal cut after 50 cases and a torn line gives, resumed,
+# the uninterrupted run's cases.csv and statistics.csv byte for byte
+sed -e 's/  stop: { mu_p.mean: 1e-9 }//' -e 's/  batch: 40//' "$W/mc.yaml" \
+  >"$W/mcfull.yaml"
+"$CONING" run "$W/mcfull.yaml" --out "$W/full" --quiet 2>"$W/full.err" ||
+  fail "statistics run: $(cat "$W/full.err")"
+[ "$(wc -l <"$W/full/statistics_journal.jsonl")" -eq 121 ] ||
+  fail "journal: not a header and 120 cases"
+mkdir -p "$W/cut"
+cp "$W/full/manifest.json" "$W/cut/" 2>/dev/null
+head -51 "$W/full/statistics_journal.jsonl" >"$W/cut/statistics_journal.jsonl"
+sed -n 52p "$W/full/statistics_journal.jsonl" | cut -c1-20 | tr -d '\n' \
+  >>"$W/cut/statistics_journal.jsonl"
+"$CONING" run "$W/mcfull.yaml" --out "$W/cut" --resume --quiet \
+  2>"$W/cut.err" || fail "resume: $(cat "$W/cut.err")"
+grep -A1 '"nresumed"' "$W/cut/summary.json" | grep -q '"value":	50' ||
+  fail "resume: not 50 cases read back"
+cmp "$W/full/cases.csv" "$W/cut/cases.csv" || fail "resume: cases.csv differs"
+cmp "$W/full/statistics.csv" "$W/cut/statistics.csv" ||
+  fail "resume: statistics.csv differs"
+# a journal of another deck is refused
+sed 's/seed: 3/seed: 4/' "$W/mcfull.yaml" >"$W/other.yaml"
+"$CONING" run "$W/other.yaml" --out "$W/cut" --resume --quiet 2>"$W/other.err"
+[ $? -eq 2 ] || fail "foreign journal: not refused with exit 2"
 
 # the recorded solve against the recorded built-in fit
 G="$SRC/tests/golden/summaries.tsv"
