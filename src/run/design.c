@@ -136,8 +136,6 @@ static int value_of(design *D, dvar *x, coning_err *err)
 int design_add_var(design *D, const char *path, const coning_node *at,
                    coning_err *err)
 {
-  char key[300];
-  snprintf(key, sizeof key, "%s: %s", D->section, path);
   const coning_param *tab = NULL;
   size_t n = 0;
   int sec = -1;
@@ -196,7 +194,6 @@ int design_add_var(design *D, const char *path, const coning_node *at,
   x->q = q;
   x->at = at;
   x->lo = -INFINITY, x->hi = INFINITY;
-  (void)key;
   return value_of(D, x, err);
 }
 

@@ -713,12 +713,16 @@ static int plot_result(stats *S, size_t m, const double *sorted, size_t n,
   double *hx = calloc(2 * nb + 3, sizeof *hx),
          *hy = calloc(2 * nb + 3, sizeof *hy);
   double *ex = calloc(2 * n, sizeof *ex), *ey = calloc(2 * n, sizeof *ey);
+  double *dlo = calloc(2 * n, sizeof *dlo), *dhi = calloc(2 * n, sizeof *dhi);
   size_t *cnt = calloc(nb, sizeof *cnt);
-  if (!hx || !hy || !ex || !ey || !cnt) {
+  char band[64];
+  if (!hx || !hy || !ex || !ey || !cnt || !dlo || !dhi) {
     free(hx);
     free(hy);
     free(ex);
     free(ey);
+    free(dlo);
+    free(dhi);
     free(cnt);
     return coning_errf(err, CONING_ENOMEM, "out of memory");
   }
@@ -761,6 +765,19 @@ static int plot_result(stats *S, size_t m, const double *sorted, size_t n,
   q->xlabel = xl;
   q->ylabel = "P(result <= x)";
   q->series[q->nseries++] = (coning_series){ex, ey, 2 * n, "ECDF", 0};
+  /* the Dvoretzky-Kiefer-Wolfowitz band: the true CDF lies within +-eps of
+   * the empirical one everywhere with probability >= the level (Massart's
+   * constant), eps = sqrt(ln(2/(1 - level))/(2 n)) */
+  const double eps = sqrt(log(2 / (1 - S->conf)) / (2.0 * (double)n));
+  for (size_t i = 0; i < 2 * n; i++) {
+    dlo[i] = fmax(0.0, ey[i] - eps);
+    dhi[i] = fmin(1.0, ey[i] + eps);
+  }
+  snprintf(band, sizeof band, "%.0f %% DKW band", 100 * S->conf);
+  q->series[q->nseries++] =
+      (coning_series){ex, dlo, 2 * n, band, 2 | CONING_PLOT_COLOR(9)};
+  q->series[q->nseries++] =
+      (coning_series){ex, dhi, 2 * n, NULL, 2 | CONING_PLOT_COLOR(9)};
   if (r->has_limit && r->limit_ok) {
     lx[0] = lx[1] = r->limit;
     snprintf(lim, sizeof lim, "limit %s", r->limit_text);
@@ -776,6 +793,8 @@ static int plot_result(stats *S, size_t m, const double *sorted, size_t n,
   free(hy);
   free(ex);
   free(ey);
+  free(dlo);
+  free(dhi);
   free(cnt);
   return rc;
 }
