@@ -304,6 +304,45 @@ static void test_statistics(void)
   free(y);
 }
 
+/* The analysis end to end over many seeds: its mean and exceedance
+ * intervals cover the truth at their level. R = 150 runs of 40 cases: a
+ * coverage of 0.95 is seen with sd sqrt(0.95 0.05/150) = 0.018; we allow 4
+ * sd. (The same code over 4000 seeds, tighter: tests/stats_test.c.) */
+static void test_statistics_coverage(void)
+{
+  enum { RUNS = 150 };
+  const double P = gsl_cdf_ugaussian_Q(1.3);
+  int cm = 0, cp = 0, n = 0;
+  for (int r = 0; r < RUNS; r++) {
+    char text[2048];
+    snprintf(text, sizeof text,
+             MOMENTS "analysis: statistics\n"
+                     "sweep:\n"
+                     "  analysis: derive\n"
+                     "  random: { parameters.p: { dist: normal, mean: 7.85, "
+                     "sd: 0.5 } }\n"
+                     "  samples: 40\n"
+                     "  seed: %d\n"
+                     "statistics:\n"
+                     "  results: [mu_p]\n"
+                     "  exceed: { mu_p: 3.4 }\n",
+             1000 + r);
+    coning_err e;
+    coning_summary *s;
+    if (run_text(text, &s, &e) == CONING_OK) {
+      n++;
+      cm += res(s, "mu_p.mean_lo") <= 3.14 && 3.14 <= res(s, "mu_p.mean_hi");
+      cp += res(s, "mu_p.P_exceed_lo") <= P && P <= res(s, "mu_p.P_exceed_hi");
+    }
+    coning_summary_free(s);
+  }
+  CHECK(n == RUNS, "%d of %d runs", n, RUNS);
+  const double tol = 4 * sqrt(0.95 * 0.05 / RUNS);
+  CHECK_ABS((double)cm / RUNS, 0.95, tol);
+  /* Wilson at n = 40, p = 0.097: its coverage there is 0.94-0.96 */
+  CHECK_ABS((double)cp / RUNS, 0.95, 0.01 + tol);
+}
+
 static void expect_fail(const char *text, int code, const char *what,
                         const char *what2)
 {
@@ -407,6 +446,7 @@ int main(void)
   test_sensitivity();
   test_solve();
   test_statistics();
+  test_statistics_coverage();
   test_errors();
   coning_units_free(U);
   return check_report("design_test");
