@@ -137,6 +137,37 @@ static void test_sensitivity(void)
   coning_summary_free(s);
 }
 
+/* A field of a record as the parameter (the spinner's rotors[0].C): H0 =
+ * |J w + h| with the rotor's h = C Omega along z and J11 w1 along x, so
+ * dH0/dC = C Omega^2/H0; the dampers' masses add to the vehicle's inertia
+ * (about 2e-4 of H0 here), hence 1e-3. */
+static void test_record_field(void)
+{
+  coning_err e;
+  coning_summary *s;
+  CHECK_OK(
+      run_text("model: spinner\n"
+               "parameters:\n"
+               "  mass: \"53.7 slug\"\n"
+               "  J11: \"1800 slug ft^2\"\n  J22: \"1800 slug ft^2\"\n"
+               "  J33: \"760 slug ft^2\"\n"
+               "  rotors:\n"
+               "    - {name: rotor, axis: [0, 0, 1], C: \"360 slug ft^2\", "
+               "spin: \"60 rpm\"}\n"
+               "initial: { w: [\"0.02 rad/s\", 0, 0] }\n"
+               "analysis: sensitivity\n"
+               "sensitivity:\n"
+               "  analysis: derive\n"
+               "  parameters: [\"parameters.rotors[0].C\"]\n"
+               "  results: [H0]\n",
+               &s, &e),
+      &e);
+  const double C = 360 * 1.3558179483314004, W = 2 * M_PI;
+  const double H0 = res(s, "value.H0");
+  CHECK_REL(res(s, "d.H0.parameters.rotors[0].C"), C * W * W / H0, 1e-3);
+  coning_summary_free(s);
+}
+
 #define PAM                                                                    \
   "model: pam_slag\n"                                                          \
   "parameters:\n"                                                              \
@@ -444,6 +475,7 @@ int main(void)
     return 1;
   }
   test_sensitivity();
+  test_record_field();
   test_solve();
   test_statistics();
   test_statistics_coverage();

@@ -34,6 +34,8 @@ extern const coning_model coning_model_pam_slag;
  * drag); ch. 9 (vector 6-DOF, non-rolling) */
 extern const coning_model coning_model_projectile_linear;
 extern const coning_model coning_model_projectile_6dof;
+/* any vehicle: Kane's equations (docs/spinner.md) */
+extern const coning_model coning_model_spinner;
 
 static const coning_model *const models[] = {
     &coning_model_gyrostat,           &coning_model_symmetric_top,
@@ -46,7 +48,8 @@ static const coning_model *const models[] = {
     &coning_model_missile_6dof,       &coning_model_coning_moments,
     &coning_model_precession_damper,  &coning_model_jet_damping,
     &coning_model_pam_slag,           &coning_model_projectile_linear,
-    &coning_model_projectile_6dof,    NULL};
+    &coning_model_projectile_6dof,    &coning_model_spinner,
+    NULL};
 
 const coning_model *const *coning_models(void)
 {

@@ -121,6 +121,15 @@ int design_number(const design *D, const coning_node *n, const char *key,
 
 static int value_of(design *D, dvar *x, coning_err *err)
 {
+  if (x->field) {
+    /* a record's field has no fixed offset: its value as the deck gives
+     * it (NAN if the deck leaves it to its default) */
+    const coning_node *n = coning_deck_get(D->tmpl, x->path);
+    x->x0 = NAN;
+    return n ? coning_node_real(D->tmpl, n, x->path, D->units, x->q->unit,
+                                &x->x0, err)
+             : CONING_OK;
+  }
   /* the template case resolved once: the deck's value in SI, after
    * derive() (a NAN "derive it" default comes back filled in) */
   coning_case c;
@@ -164,6 +173,11 @@ int design_add_var(design *D, const char *path, const coning_node *at,
   }
   what = whatbuf;
   const coning_param *q = coning_param_find(tab, n, sec, k);
+  int field = 0;
+  if (!q && strpbrk(k, ".[")) { /* a field of a record: rotors[0].C */
+    q = coning_deck_param_at(D->tmpl, path, tab, n, sec);
+    field = q != NULL;
+  }
   if (!q) {
     const char **names = calloc(n + 1, sizeof *names);
     size_t m = 0;
@@ -194,6 +208,7 @@ int design_add_var(design *D, const char *path, const coning_node *at,
   x->q = q;
   x->at = at;
   x->lo = -INFINITY, x->hi = INFINITY;
+  x->field = field;
   return value_of(D, x, err);
 }
 

@@ -21,6 +21,7 @@ typedef struct {
   double x0;             /* its value in the deck, SI */
   double lo, hi;         /* solve: bounds, SI */
   int log;               /* solve: search in ln x */
+  int field;             /* a field of a record (rotors[0].C) */
 } dvar;
 
 typedef struct {
