@@ -395,7 +395,7 @@ static void test_errors(void)
                       "  parameters: [parameters.kapa]\n"
                       "  results: [tau1_eq19]\n",
               CONING_EINPUT, "design.yaml:7:16: parameters.kapa",
-              "did you mean 'kappa'");
+              "did you mean \"kappa\"");
   /* a result the case does not report */
   expect_fail(MOMENTS "analysis: solve\n"
                       "solve:\n"

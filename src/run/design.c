@@ -65,8 +65,8 @@ int design_open(design *D, const coning_case *c, const coning_job *job,
     const char *near = coning_nearest(k, (const char **)keys);
     snprintf(key, sizeof key, "%s.%s", section, k);
     return design_err(D, err, coning_node_keynode(sec, i), CONING_EINPUT, key,
-                      "unknown key%s%s%s", near ? " (did you mean '" : "",
-                      near ? near : "", near ? "'?)" : "");
+                      "unknown key%s%s%s", near ? " (did you mean \"" : "",
+                      near ? near : "", near ? "\"?)" : "");
   }
   const coning_node *n;
   if ((n = coning_node_get(sec, "analysis"))) {
@@ -188,7 +188,7 @@ int design_add_var(design *D, const char *path, const coning_node *at,
     const char *near = names ? coning_nearest(k, names) : NULL;
     int rc = design_err(
         D, err, at, CONING_EINPUT, path, "not a parameter of %s%s%s%s", what,
-        near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+        near ? " (did you mean \"" : "", near ? near : "", near ? "\"?)" : "");
     free(names);
     return rc;
   }

@@ -200,11 +200,11 @@ static int parse(stats *S, const coning_case *c, const coning_job *job,
       ok |= !strcmp(k, keys[j]);
     if (!ok) {
       const char *near = coning_nearest(k, (const char **)keys);
-      char key[300];
+      char key[300], hint[200] = "";
       snprintf(key, sizeof key, "statistics.%s", k);
-      return serr(S, err, coning_node_keynode(sec, i), key,
-                  "unknown key%s%s'?)", near ? " (did you mean '" : "",
-                  near ? near : "");
+      if (near) snprintf(hint, sizeof hint, " (did you mean \"%s\"?)", near);
+      return serr(S, err, coning_node_keynode(sec, i), key, "unknown key%s%s",
+                  hint, NULL);
     }
   }
   /* results: the section's list, else sweep.results */

@@ -56,7 +56,7 @@ sed 's/parameters.kappa:/parameters.kapa:/' "$W/far.yaml" >"$W/kapa.yaml"
 "$CONING" check "$W/kapa.yaml" >/dev/null 2>"$W/kapa.err"
 rc=$?
 [ $rc -eq 2 ] || fail "unknown path: check exit $rc, want 2"
-grep -q "kapa.yaml:8:5: parameters.kapa: not a parameter of model coning_moments (did you mean 'kappa'?)" \
+grep -q "kapa.yaml:8:5: parameters.kapa: not a parameter of model coning_moments (did you mean \"kappa\"?)" \
   "$W/kapa.err" || fail "unknown path message: $(cat "$W/kapa.err")"
 
 # no convergence: exit 3, every run kept
