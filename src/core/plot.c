@@ -78,12 +78,13 @@ int coning_plot_guarded(void (*draw)(void *), void *ctx, coning_err *err)
 
 /* Colour map 0: white background, black axes, then a palette that stays
  * distinguishable in print; 11-14 the fills (CONING_PLOT_FILL, _WARN) and
- * their darker legend text. */
+ * their darker legend text; 15 the light grey of map cells without a value. */
 static const int palette[][3] = {
     {255, 255, 255}, {0, 0, 0},       {31, 119, 180},  {214, 39, 40},
     {44, 160, 44},   {255, 127, 14},  {148, 103, 189}, {140, 86, 75},
     {227, 119, 194}, {127, 127, 127}, {188, 189, 34},  {204, 235, 197},
-    {0, 109, 44},    {253, 208, 162}, {166, 54, 3}};
+    {0, 109, 44},    {253, 208, 162}, {166, 54, 3},    {205, 205, 205}};
+enum { GREY_LIGHT = 15 }; /* map cells without a value */
 
 /* ---- decimation: first/min/max/last per bin -----------------------------
  * A record per (bin, series): the first, lowest, highest and last point
@@ -250,12 +251,90 @@ static void panel_limits(const coning_panel *p, double *x0, double *x1,
 static int span_decades(const coning_panel *p, int y)
 {
   double lo = INFINITY, hi = -INFINITY;
+  if (p->image) { /* a map's extent counts as data */
+    const double a = y ? p->image->y0 : p->image->x0;
+    const double b = y ? p->image->y1 : p->image->x1;
+    if (a > 0 && b > 0) lo = fmin(a, b), hi = fmax(a, b);
+  }
   for (size_t s = 0; s < p->nseries; s++)
     for (size_t i = 0; i < p->series[s].n; i++) {
       double v = y ? p->series[s].y[i] : p->series[s].x[i];
       if (v > 0 && isfinite(v)) lo = fmin(lo, v), hi = fmax(hi, v);
     }
   return hi > lo && log10(hi / lo) >= 1.0;
+}
+
+/* Colour map 1: blue (z = -zmax) through white (0) to red (+zmax). */
+static void diverging(void)
+{
+  PLFLT pos[3] = {0.0, 0.5, 1.0};
+  PLFLT r[3] = {0.13, 1.0, 0.80}, g[3] = {0.40, 1.0, 0.10},
+        b[3] = {0.75, 1.0, 0.12};
+  plscmap1n(256);
+  plscmap1l(1, 3, pos, r, g, b, NULL);
+}
+
+/* The map cells in the current window, then its colour bar in a strip to
+ * the right of the panel (0.87-0.90 of the cell width). */
+static void draw_image(const coning_image *im, int logx, int logy, double c0,
+                       double cw, double r0, double ch, int grid, double cs)
+{
+  if (!im->z || im->nx == 0 || im->ny == 0) return;
+  double zmax = im->zmax;
+  if (!(zmax > 0)) {
+    zmax = 0;
+    for (size_t i = 0; i < im->nx * im->ny; i++)
+      if (isfinite(im->z[i])) zmax = fmax(zmax, fabs(im->z[i]));
+    if (!(zmax > 0)) zmax = 1;
+  }
+  diverging();
+  /* PLplot wants z[ix][iy] */
+  PLFLT **zz = NULL;
+  plAlloc2dGrid(&zz, (PLINT)im->nx, (PLINT)im->ny);
+  if (!zz) return;
+  for (size_t ix = 0; ix < im->nx; ix++)
+    for (size_t iy = 0; iy < im->ny; iy++) {
+      const double v = im->z[iy * im->nx + ix];
+      /* blank cells: PLplot skips values outside [valuemin, valuemax] */
+      zz[ix][iy] = isfinite(v) ? fmax(-zmax, fmin(zmax, v)) : 2.0 * zmax;
+    }
+  const double ax0 = tr(im->x0, logx), ax1 = tr(im->x1, logx);
+  const double ay0 = tr(im->y0, logy), ay1 = tr(im->y1, logy);
+  const double hx = im->nx > 1 ? 0.5 * (ax1 - ax0) / (double)(im->nx - 1) : 0.5;
+  const double hy = im->ny > 1 ? 0.5 * (ay1 - ay0) / (double)(im->ny - 1) : 0.5;
+  /* cells without a value (NAN) show the light grey beneath */
+  {
+    PLFLT bx[4] = {ax0 - hx, ax1 + hx, ax1 + hx, ax0 - hx};
+    PLFLT by[4] = {ay0 - hy, ay0 - hy, ay1 + hy, ay1 + hy};
+    plcol0(GREY_LIGHT);
+    plfill(4, bx, by);
+  }
+  plimagefr((PLFLT_MATRIX)zz, (PLINT)im->nx, (PLINT)im->ny, ax0 - hx, ax1 + hx,
+            ay0 - hy, ay1 + hy, -zmax, zmax, -zmax, zmax, NULL, NULL);
+  plFree2dGrid(zz, (PLINT)im->nx, (PLINT)im->ny);
+  /* colour bar: a 2 x 101 strip from -zmax to zmax (PLplot draws an
+   * image of one column as nothing) */
+  PLFLT **bar = NULL;
+  plAlloc2dGrid(&bar, 2, 101);
+  if (!bar) return;
+  for (int k = 0; k < 101; k++)
+    bar[0][k] = bar[1][k] = -zmax + 2.0 * zmax * k / 100.0;
+  PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
+  plgvpd(&vx0, &vx1, &vy0, &vy1);
+  plgvpw(&wx0, &wx1, &wy0, &wy1);
+  (void)grid, (void)r0, (void)ch;
+  plvpor(c0 + 0.875 * cw, c0 + 0.895 * cw, vy0, vy1);
+  plwind(0, 1, -zmax, zmax);
+  plimagefr((PLFLT_MATRIX)bar, 2, 101, 0, 1, -zmax, zmax, -zmax, zmax, -zmax,
+            zmax, NULL, NULL);
+  plFree2dGrid(bar, 2, 101);
+  plcol0(1);
+  plschr(0, 0.8 * cs);
+  plbox("bc", 0, 0, "bcmstv", 0, 0);
+  if (im->zlabel) plmtex("r", 5.0, 0.5, 0.5, im->zlabel);
+  /* back to the panel */
+  plvpor(vx0, vx1, vy0, vy1);
+  plwind(wx0, wx1, wy0, wy1);
 }
 
 /* How far left of the axis (in character heights) the y label goes:
@@ -321,8 +400,22 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
   const double cw = c1 - c0, ch = r1 - r0;
   plvpor(c0 + (grid ? 0.14 : 0.1) * cw, c0 + 0.95 * cw, r0 + 0.17 * ch,
          r0 + 0.85 * ch);
+  if (p->image) { /* room for the colour bar on the right */
+    plvpor(c0 + (grid ? 0.14 : 0.1) * cw, c0 + 0.85 * cw, r0 + 0.17 * ch,
+           r0 + 0.85 * ch);
+  }
   panel_limits(p, &x0, &x1, &y0, &y1);
-  if (p->equal && !p->logx && !p->logy) {
+  if (p->image && !(p->xmin != 0 || p->xmax != 0)) {
+    /* the map sets the window: cell edges half a cell beyond the centres */
+    const coning_image *im = p->image;
+    const double ax0 = tr(im->x0, p->logx), ax1 = tr(im->x1, p->logx);
+    const double ay0 = tr(im->y0, p->logy), ay1 = tr(im->y1, p->logy);
+    const double hx =
+        im->nx > 1 ? 0.5 * (ax1 - ax0) / (double)(im->nx - 1) : 0.5;
+    const double hy =
+        im->ny > 1 ? 0.5 * (ay1 - ay0) / (double)(im->ny - 1) : 0.5;
+    x0 = ax0 - hx, x1 = ax1 + hx, y0 = ay0 - hy, y1 = ay1 + hy;
+  } else if (p->equal && !p->logx && !p->logy) {
     /* widen one range about its middle so that a unit is as long on both
      * axes (pixels of the viewport set above) */
     const double pw = (0.95 - (grid ? 0.14 : 0.1)) * cw * W, ph = 0.68 * ch * H;
@@ -336,6 +429,8 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
     }
   }
   plwind(x0, x1, y0, y1);
+  if (p->image)
+    draw_image(p->image, p->logx, p->logy, c0, cw, r0, ch, grid, cs);
   plcol0(1);
   plschr(0, 0.9 * cs);
   plsmaj(0, cs);
@@ -373,14 +468,20 @@ static void draw_panel(const coning_panel *pin, double c0, double c1, double r0,
         by[m] = y;
         m++;
       }
+    /* over a map, curves in black unless a colour is asked for: the
+     * palette's colours are the map's */
     plcol0(fill        ? (warn ? 13 : 11)
            : color > 0 ? (PLINT)color
+           : p->image  ? 1
                        : (PLINT)(2 + s % 9));
     pllsty(style == 2 ? 2 : 1);
     plwidth(1.5);
-    if (style == 1)
+    if (style == 1) {
+      /* over a map, small dots: a boundary of many cells */
+      if (p->image) plssym(0, 0.45 * cs);
       plpoin((PLINT)m, bx, by, 17);
-    else if (fill && m > 2)
+      if (p->image) plssym(0, 1.3 * cs);
+    } else if (fill && m > 2)
       plfill((PLINT)m, bx, by);
     else if (m > 1)
       plline((PLINT)m, bx, by);

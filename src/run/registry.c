@@ -6,6 +6,7 @@
 /* the generic ones: any model, any deck */
 extern const coning_analysis coning_analysis_simulate;
 extern const coning_analysis coning_analysis_sweep;
+extern const coning_analysis coning_analysis_linear_stability;
 /* design and uncertainty on any analysis (issue 17, src/run/design*.c) */
 extern const coning_analysis coning_analysis_derive;
 extern const coning_analysis coning_analysis_solve;
@@ -36,6 +37,7 @@ extern const coning_analysis coning_analysis_trajectory;
 static const coning_analysis *const analyses[] = {
     &coning_analysis_simulate,
     &coning_analysis_sweep,
+    &coning_analysis_linear_stability,
     &coning_analysis_derive,
     &coning_analysis_solve,
     &coning_analysis_sensitivity,
@@ -56,7 +58,8 @@ static const coning_analysis *const analyses[] = {
     &coning_analysis_roll_resonance,
     &coning_analysis_projectile_stability,
     &coning_analysis_trajectory,
-    NULL};
+    NULL, /* the comma keeps clang-format to one entry per line */
+};
 
 const coning_analysis *const *coning_analyses(void)
 {
