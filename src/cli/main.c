@@ -624,9 +624,10 @@ static int cmd_run(cli_args *a, const coning_ranks *ranks, coning_case *c,
   const int mpi = ranks != NULL, rank = ranks ? ranks->rank : 0,
             size = ranks ? ranks->size : 1;
   const char *an = c->analysis->name;
-  /* only the sweep analysis resumes and splits work across ranks */
+  /* the sweep and statistics analyses journal their cases and resume;
+   * only the sweep splits work across ranks */
   const int is_sweep = !strcmp(an, "sweep");
-  if (a->resume && !is_sweep)
+  if (a->resume && !is_sweep && strcmp(an, "statistics"))
     return coning_errf(err, CONING_EINPUT,
                        "--resume continues a killed sweep; analysis \"%s\" "
                        "has nothing to resume (run it again without "
