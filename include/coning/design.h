@@ -38,7 +38,10 @@
  * unknowns and n targets: gsl_multiroot hybridsj with a forward-difference
  * Jacobian whose n columns run in parallel; minimize/maximize:
  * Nelder-Mead (coning/solve.h). Every model run is a row of DIR/solve.csv,
- * written also when the search fails (exit 3). Statistics: coning/stats.h. */
+ * written also when the search fails (exit 3). Statistics: coning/stats.h.
+ *
+ * Thread safety: the analyses run their cases on the sweep engine's
+ * threads (coning_sweep_map); the tables are const; no static state. */
 #ifndef CONING_DESIGN_H
 #define CONING_DESIGN_H
 

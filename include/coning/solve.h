@@ -10,7 +10,10 @@
  *
  * Functions are evaluated in batches (coning_solve_batch_fn): npts points
  * at once, which the design layer runs on the sweep engine's threads (the
- * Jacobian's columns, the derivative's four points). */
+ * Jacobian's columns, the derivative's four points).
+ *
+ * Thread safety: reentrant -- state in the caller's arguments; the batch
+ * callback must be thread-safe if it evaluates its points in parallel. */
 #ifndef CONING_SOLVE_H
 #define CONING_SOLVE_H
 

@@ -18,7 +18,9 @@
  *         tails, coverage >= the level).
  *
  * Non-finite values (failed cases) are not in the sample; n counts the
- * finite ones. */
+ * finite ones.
+ *
+ * Thread safety: reentrant (pure functions of the caller's sample). */
 #ifndef CONING_STATS_H
 #define CONING_STATS_H
 
