@@ -54,33 +54,50 @@ target_include_directories(coning PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${UDUNITS2_INC})
+# PLplot and MPI are not linked into the core library (issue 13): plots
+# go through libconing_plot, which coning_plot_write() opens on first use,
+# and MPI through libconing_mpi, which the CLI opens under mpirun
+# (src/core/plugin.c). `import coning` and `coning check` map neither.
 target_link_libraries(coning PUBLIC PkgConfig::GSL PkgConfig::CJSON m
-  PRIVATE PkgConfig::YAML PkgConfig::PLPLOT PkgConfig::LAPACKE
-          PkgConfig::OPENBLAS PkgConfig::NETCDF ${UDUNITS2_LIB} OpenMP::OpenMP_C
-          Threads::Threads)
+  PRIVATE PkgConfig::YAML PkgConfig::LAPACKE
+          PkgConfig::OPENBLAS ${UDUNITS2_LIB} PkgConfig::NETCDF OpenMP::OpenMP_C Threads::Threads
+          ${CMAKE_DL_LIBS})
 target_compile_definitions(coning PRIVATE CONING_VERSION="${PROJECT_VERSION}")
-if(CONING_WITH_MPI AND MPI_C_FOUND)
-  target_link_libraries(coning PRIVATE MPI::MPI_C)
-  target_compile_definitions(coning PRIVATE CONING_HAVE_MPI=1)
-endif()
 set_target_properties(coning PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# libconing_plot: the one file that calls PLplot (always a shared library:
+# it is opened by name, beside libconing)
+add_library(coning_plot SHARED src/plot/plot.c)
+target_include_directories(coning_plot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(coning_plot PRIVATE coning PkgConfig::PLPLOT m)
+set_target_properties(coning_plot PROPERTIES VERSION ${PROJECT_VERSION}
+                      SOVERSION 0)
+set(CONING_PLUGINS coning_plot)
+# libconing_mpi: a sweep's ranks over MPI, for the CLI under mpirun
+if(CONING_WITH_MPI AND MPI_C_FOUND)
+  add_library(coning_mpi SHARED src/mpi/mpi.c)
+  target_include_directories(coning_mpi PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(coning_mpi PRIVATE MPI::MPI_C)
+  set_target_properties(coning_mpi PROPERTIES VERSION ${PROJECT_VERSION}
+                        SOVERSION 0)
+  list(APPEND CONING_PLUGINS coning_mpi)
+endif()
 
 file(GLOB CONING_CLI_SRC CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(coning_cli ${CONING_CLI_SRC})
 set_target_properties(coning_cli PROPERTIES OUTPUT_NAME coning)
 target_link_libraries(coning_cli PRIVATE coning)
 target_include_directories(coning_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-if(CONING_WITH_MPI AND MPI_C_FOUND)
-  target_link_libraries(coning_cli PRIVATE MPI::MPI_C)
-  target_compile_definitions(coning_cli PRIVATE CONING_HAVE_MPI=1)
-endif()
+# opened at run time, built with the command
+add_dependencies(coning_cli ${CONING_PLUGINS})
 
 include(GNUInstallDirs)
 # the installed command finds the installed library wherever the prefix is
 # (cmake strips the build-tree run path on install)
 set_target_properties(coning_cli PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS coning coning_cli EXPORT coningTargets
+install(TARGETS coning coning_cli ${CONING_PLUGINS} EXPORT coningTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -95,7 +112,7 @@ file(GLOB CONING_TESTS CONFIGURE_DEPENDS tests/*_test.c)
 foreach(src ${CONING_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE coning PkgConfig::LAPACKE
+  target_link_libraries(${name} PRIVATE coning coning_plot PkgConfig::LAPACKE
                         PkgConfig::PLPLOT PkgConfig::NETCDF)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
                              ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -129,6 +146,54 @@ set_tests_properties(cli_golden_summaries PROPERTIES TIMEOUT 900)
 
 if(CONING_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+
+# ---- the Python package (python/, issue 13) --------------------------------
+# cffi in API mode, compiled against include/coning for Debian's
+# /usr/bin/python3 (the python3 first on PATH may lack python3-cffi) into
+# BUILD/python/coning; PYTHONPATH=BUILD/python imports it. Every
+# python/tests/test_*.py is one ctest. Not with the sanitizers (the ASan
+# runtime must come first in a process, and python3 is not built with it).
+option(CONING_PYTHON "Build the Python package (python/)" ON)
+set(CONING_PYTHON_EXE /usr/bin/python3 CACHE FILEPATH
+    "Python that builds and tests the package (Debian's, with python3-cffi)")
+if(CONING_PYTHON AND NOT CONING_SANITIZE AND NOT CONING_FUZZ
+   AND BUILD_SHARED_LIBS)
+  execute_process(COMMAND ${CONING_PYTHON_EXE} -c "import cffi, numpy, pandas"
+                  RESULT_VARIABLE CONING_PY_RC OUTPUT_QUIET ERROR_QUIET)
+  if(CONING_PY_RC EQUAL 0)
+    file(GLOB CONING_PY_SRC CONFIGURE_DEPENDS python/coning/*.py)
+    file(GLOB CONING_PUBLIC_H CONFIGURE_DEPENDS include/coning/*.h)
+    set(CONING_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+    set(CONING_PY_STAMP ${CONING_PY_DIR}/coning/.built)
+    add_custom_command(OUTPUT ${CONING_PY_STAMP}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CONING_PY_DIR}/coning
+      COMMAND ${CMAKE_COMMAND} -E env
+              CONING_INCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include
+              CONING_LIBRARY_DIR=$<TARGET_FILE_DIR:coning>
+              ${CONING_PYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/python/coning_build.py
+              ${CONING_PY_DIR} > ${CONING_PY_DIR}/build.log
+      COMMAND ${CMAKE_COMMAND} -E copy ${CONING_PY_SRC} ${CONING_PY_DIR}/coning/
+      COMMAND ${CMAKE_COMMAND} -E touch ${CONING_PY_STAMP}
+      DEPENDS coning python/coning_build.py ${CONING_PY_SRC} ${CONING_PUBLIC_H}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+      COMMENT "Building the Python package (cffi) in ${CONING_PY_DIR}")
+    add_custom_target(python ALL DEPENDS ${CONING_PY_STAMP})
+    add_dependencies(python ${CONING_PLUGINS} coning_cli)
+    file(GLOB CONING_PY_TESTS CONFIGURE_DEPENDS python/tests/test_*.py)
+    foreach(src ${CONING_PY_TESTS})
+      get_filename_component(name ${src} NAME_WE)
+      add_test(NAME python_${name}
+               COMMAND ${CONING_PYTHON_EXE} -m pytest -q -p no:cacheprovider
+                       ${src}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+      set_tests_properties(python_${name} PROPERTIES TIMEOUT 900
+        ENVIRONMENT "PYTHONPATH=${CONING_PY_DIR};CONING_CLI=$<TARGET_FILE:coning_cli>;CONING_BINARY_DIR=${CMAKE_CURRENT_BINARY_DIR};OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
+    endforeach()
+  else()
+    message(WARNING "coning: no Python package: ${CONING_PYTHON_EXE} lacks "
+                    "cffi, numpy or pandas (scripts/install-deps.sh)")
+  endif()
 endif()
 
 file(GLOB CONING_BENCH CONFIGURE_DEPENDS bench/*_bench.c)

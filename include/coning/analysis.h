@@ -5,7 +5,11 @@
  * An analysis is a const table like a model: its settings (deck section
  * `run:`) are a parameter table over its own settings struct. Every analysis
  * must work with job->out == NULL (results into the summary only, no files):
- * that is how the sweep engine runs it as one case of many. */
+ * that is how the sweep engine runs it as one case of many.
+ *
+ * Thread safety: analyses are const tables; a case is read-only once set up
+ * and may be shared; a job belongs to one thread (sweeps spawn their own
+ * workers). */
 #ifndef CONING_ANALYSIS_H
 #define CONING_ANALYSIS_H
 
@@ -70,6 +74,27 @@ typedef struct {
   coning_store *store; /* immutable data derive() loaded (appendages) */
 } coning_case;
 
+/* Several processes sharing one sweep (MPI ranks: the CLI under mpirun):
+ * the collective operations the sweep needs, supplied by the caller (the
+ * CLI's libconing_mpi, src/mpi/), so that libconing links no MPI. Every
+ * rank calls each operation the same number of times, in the same order. */
+typedef struct {
+  int rank, size;
+  void *ctx;
+  /* the largest v over the ranks, on every rank */
+  int (*max)(void *ctx, int v);
+  /* rank 0's v, on every rank */
+  int (*bcast)(void *ctx, int v);
+  /* rank 0 receives every rank's text concatenated in rank order (*all
+   * malloc'ed and NUL-terminated, *alllen its length); the other ranks
+   * NULL. CONING_OK or an error code (the same on every rank). */
+  int (*gather)(void *ctx, const char *text, size_t len, char **all,
+                size_t *alllen);
+} coning_ranks;
+
+/* The time series an analysis delivers in memory (coning/timeseries.h). */
+typedef struct coning_timeseries coning_timeseries;
+
 typedef struct {
   const coning_case *c;
   coning_outdir *out;          /* NULL: results only, no files */
@@ -78,7 +103,8 @@ typedef struct {
   void *progress_ctx;
   int nthreads; /* sweeps: 0 = all cores */
   int resume;   /* sweeps: continue a killed run */
-  int mpi;      /* sweeps: split cases across MPI ranks */
+  /* sweeps: split cases across processes (NULL: this process alone) */
+  const coning_ranks *ranks;
   /* sweeps, --shard I/N: run only the cases k with k mod nshards == shard
    * and journal them (no results.csv); nshards 0: all cases */
   int shard, nshards;
@@ -90,6 +116,9 @@ typedef struct {
    * soon. Sweeps start no further case and return CONING_EINTR with what
    * finished journaled; other analyses run on (the CLI ends them). */
   const volatile int *cancel;
+  /* May be NULL. The run's main time series (simulate's timeseries.csv:
+   * t and the model's outputs), in SI, sample by sample, files or not. */
+  coning_timeseries *series;
 } coning_job;
 
 /* ---- sizes checked before they are used (issue 16; coning/limits.h) ---- */

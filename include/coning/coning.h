@@ -1,4 +1,8 @@
-/* coning/coning.h -- the whole public API. */
+/* coning/coning.h -- the whole public API.
+ *
+ * Thread safety: each header states its own; in short, no global mutable
+ * state except what is named there (udunits2's parser lock, the plugin table
+ * of core/plugin.h, PLplot's process-wide stream). */
 #ifndef CONING_CONING_H
 #define CONING_CONING_H
 #include "coning/aero.h"
@@ -7,6 +11,7 @@
 #include "coning/ballistics.h"
 #include "coning/clock.h"
 #include "coning/deck.h"
+#include "coning/design.h"
 #include "coning/err.h"
 #include "coning/history.h"
 #include "coning/integrate.h"
@@ -18,8 +23,11 @@
 #include "coning/rate.h"
 #include "coning/report.h"
 #include "coning/run.h"
+#include "coning/solve.h"
+#include "coning/stats.h"
 #include "coning/sweep.h"
 #include "coning/sweep_map.h"
 #include "coning/table.h"
+#include "coning/timeseries.h"
 #include "coning/units.h"
 #endif

@@ -8,7 +8,10 @@
  * with a smaller step), and the continuous extension then gives the state
  * anywhere inside that step for 3 more right-hand-side evaluations, paid
  * once per step however many samples fall in it. The right-hand side has
- * GSL's signature. No allocation after _alloc; no global state. */
+ * GSL's signature. No allocation after _alloc; no global state.
+ *
+ * Thread safety: one stepper per thread; distinct steppers are
+ * independent. */
 #ifndef CONING_DOP853_H
 #define CONING_DOP853_H
 

@@ -2,7 +2,10 @@
  *
  * Every fallible function returns an int (CONING_OK on success) and, on
  * failure, fills a coning_err owned by the caller: no global errno, so
- * sweeps can run cases in threads (STYLE.md section 4). */
+ * sweeps can run cases in threads (STYLE.md section 4).
+ *
+ * Thread safety: reentrant -- an error record is the caller's (one per
+ * thread); coning_init once, before any threads. */
 #ifndef CONING_ERR_H
 #define CONING_ERR_H
 
@@ -96,7 +99,8 @@ const char *coning_version(void);
 /* Call once at process start, before any threads: turns off GSL's aborting
  * error handler, so that every GSL status reaches the caller, and sets
  * OpenBLAS to one thread unless the environment names a count
- * (coning_linalg_default_threads, coning/linalg.h). */
+ * (coning_linalg_default_threads, coning/linalg.h); process-wide, numpy's
+ * BLAS included where it is the same OpenBLAS (the Python package). */
 void coning_init(void);
 
 #ifdef __cplusplus

@@ -12,7 +12,11 @@
  * replaces the previous run's files (those its DIR/manifest.json lists)
  * with this run's and writes a new manifest; coning_outdir_abandon() (an
  * input error found late) leaves DIR as it was, byte for byte;
- * coning_outdir_interrupt() ends the run from a signal watcher. */
+ * coning_outdir_interrupt() ends the run from a signal watcher.
+ *
+ * Thread safety: an output directory, its files and a summary belong to one
+ * thread at a time, except coning_outdir_interrupt (from a signal watcher,
+ * see below); distinct directories are independent. */
 #ifndef CONING_OUTPUT_H
 #define CONING_OUTPUT_H
 
@@ -203,8 +207,15 @@ void coning_summary_result_array(coning_summary *s, const char *name,
  * it so (cJSON alone would print null). cJSON_free the text. */
 struct cJSON *coning_json_number(double v);
 char *coning_json_print(const struct cJSON *j, int pretty);
-/* Write pretty-printed JSON to DIR/name through a temporary (numbers as
- * coning_json_print). */
+/* The summary as JSON text, exactly as coning_summary_write() writes it
+ * (pretty-printed, numbers as cJSON prints them -- the shortest text that
+ * reads back to the same double -- and a final newline): for bindings,
+ * which then need neither cJSON nor a file. malloc'ed; free it with
+ * coning_free(). NULL: out of memory. */
+char *coning_summary_text(const coning_summary *s);
+/* Free text the library returned (coning_summary_text, the catalogue). */
+void coning_free(void *p);
+/* Write pretty-printed JSON to DIR/name through a temporary. */
 int coning_summary_write(coning_summary *s, coning_outdir *o, const char *name,
                          coning_err *err);
 

@@ -9,7 +9,12 @@
  * samples, in memory independent of the run's length.
  *
  * PLplot keeps process-wide stream state, so plots are drawn from one
- * thread (the CLI's), never inside sweep workers. */
+ * thread (the CLI's), never inside sweep workers.
+ *
+ * Thread safety: coning_plot_write from one thread at a time (PLplot's
+ * stream state is process-wide: plots are drawn from the calling thread,
+ * never in sweep workers); the first call opens libconing_plot under a lock;
+ * fit_legends and title are reentrant. */
 #ifndef CONING_PLOT_H
 #define CONING_PLOT_H
 
