@@ -102,6 +102,10 @@ class Result:
         for k, v in self.summary.get("results", {}).items():
             if isinstance(v, dict):
                 val = v.get("value", v.get("text"))
+                # non-finite numbers are "NaN", "Infinity", "-Infinity" in
+                # summary.json (docs/outputs.md): a number here
+                if "value" in v and val in ("NaN", "Infinity", "-Infinity"):
+                    val = float(val)
                 out[k] = Quantity(val, v.get("unit", ""), v.get("doc", ""))
             else:
                 out[k] = Quantity(v, "", "")
