@@ -9,6 +9,7 @@
 #include <cjson/cJSON.h>
 #include "coning/clock.h"
 #include "coning/limits.h"
+#include "coning/report.h"
 #include "coning/run.h"
 #include "coning/timeseries.h"
 
@@ -136,6 +137,8 @@ int coning_runner_run(coning_runner *r, const char *outdir, coning_err *err)
     if (!(rc = check_limit(r, err)) &&
         (out = coning_outdir_alloc(outdir, err))) {
       coning_outdir_set_limit(out, r->limit);
+      /* the same files as `coning run`: columns.json beside every CSV */
+      coning_outdir_set_units(out, r->c.units);
       if (!(rc = coning_case_protect_inputs(out, &r->c, err)))
         rc = coning_outdir_begin(out, err); /* all input checked */
     } else if (!rc) {
@@ -166,7 +169,9 @@ int coning_runner_run(coning_runner *r, const char *outdir, coning_err *err)
   if (out) {
     coning_err werr;
     coning_err_clear(&werr);
-    int wrc = coning_summary_write(sum, out, "summary.json", &werr);
+    int wrc =
+        coning_report_write(out, &r->c, js, NULL, coning_clock() - t0, &werr);
+    if (!wrc) wrc = coning_summary_write(sum, out, "summary.json", &werr);
     if (!wrc)
       wrc = coning_outdir_finish(out, rc ? coning_err_name(rc) : "ok", &werr);
     else
