@@ -720,24 +720,26 @@ static int cmd_run(cli_args *a, const coning_ranks *ranks, coning_case *c,
             size = ranks ? ranks->size : 1;
   const char *an = c->analysis->name;
   /* the sweep and statistics analyses journal their cases and resume;
-   * only the sweep splits work across ranks */
-  const int is_sweep = !strcmp(an, "sweep");
+   * both split their cases across ranks */
+  const int is_sweep = !strcmp(an, "sweep"),
+            is_stats = !strcmp(an, "statistics");
   if ((a->nshards || a->nmerge) && !is_sweep)
     return coning_errf(err, CONING_EINPUT,
                        "%s splits a sweep's cases; analysis \"%s\" is one "
                        "run (only analysis: sweep has cases to split)",
                        a->nmerge ? "merge" : "--shard", an);
-  if (a->resume && !is_sweep && strcmp(an, "statistics"))
+  if (a->resume && !is_sweep && !is_stats)
     return coning_errf(err, CONING_EINPUT,
                        "--resume continues a killed sweep; analysis \"%s\" "
                        "has nothing to resume (run it again without "
                        "--resume)",
                        an);
-  if (mpi && size > 1 && !is_sweep)
+  if (mpi && size > 1 && !is_sweep && !is_stats)
     return coning_errf(err, CONING_EINPUT,
                        "analysis \"%s\" runs in one process: under mpirun "
                        "with %d ranks each would run it whole into %s (only "
-                       "sweep splits its cases across ranks)",
+                       "sweep and statistics split their cases across "
+                       "ranks)",
                        an, size, a->outdir);
   const unsigned long long limit =
       a->max_output_given ? a->max_output : CONING_OUTPUT_LIMIT_DEFAULT;

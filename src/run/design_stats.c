@@ -83,6 +83,12 @@ typedef struct {
   unsigned char *skip; /* n: journaled by an earlier run (--resume) */
   FILE *journal;
   size_t nresumed;
+  /* MPI ranks (job->ranks; NULL, rank 0, size 1 alone): each runs the
+   * cases k with k mod size == rank of every batch; rank 0 gathers the
+   * batch, journals it, decides whether to stop and writes every file */
+  const coning_ranks *ranks;
+  int rank, size;
+  unsigned char *mine; /* a batch's skip flags: another rank's or resumed */
 } stats;
 
 #define STATS_JOURNAL "statistics_journal.jsonl"
@@ -121,6 +127,7 @@ static void stats_free(stats *S)
   free(S->emsg);
   free(S->unit);
   free(S->skip);
+  free(S->mine);
   if (S->journal) fclose(S->journal);
   memset(S, 0, sizeof *S);
 }
@@ -497,12 +504,17 @@ static int case_done(void *vctx, size_t j, int status,
   return rc;
 }
 
-/* A journaled record back into the case's slots. */
-static void take_record(stats *S, size_t k, const cJSON *rec)
+/* A journaled (resumed) or gathered record back into the case's slots. */
+static void take_record(stats *S, size_t k, const cJSON *rec, int resumed)
 {
-  S->skip[k] = 1;
-  S->nresumed++;
+  if (resumed) {
+    S->skip[k] = 1;
+    S->nresumed++;
+  }
   if (!cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(rec, "ok"))) {
+    /* as run_case leaves a failed case: no values */
+    for (size_t m = 0; m < S->nr; m++)
+      S->y[k * S->nr + m] = NAN;
     const cJSON *c = cJSON_GetObjectItemCaseSensitive(rec, "code");
     const cJSON *e = cJSON_GetObjectItemCaseSensitive(rec, "error");
     S->st[k] = cJSON_IsString(c) &&
@@ -529,11 +541,12 @@ static void take_record(stats *S, size_t k, const cJSON *rec)
 }
 
 /* Open DIR/statistics_journal.jsonl: fresh (a header line), or with
- * job->resume the killed run's, read back first (a torn last line cut). */
+ * job->resume the killed run's, read back first (a torn last line cut).
+ * Ranks other than 0 only read it back (--resume): rank 0 writes it. */
 static int journal_open(stats *S, coning_err *err)
 {
   coning_outdir *o = S->job->out;
-  int rc = coning_outdir_ensure(o, err);
+  int rc = S->rank == 0 ? coning_outdir_ensure(o, err) : CONING_OK;
   if (rc) return rc;
   char path[4096], hs[32];
   const unsigned long long hash = coning_sweep_plan_hash(S->plan, S->deck);
@@ -563,13 +576,14 @@ static int journal_open(stats *S, coning_err *err)
                                                    rec, &end, err);
     free(buf);
     for (size_t k = 0; rec && k < S->n; k++) {
-      if (!rc && rec[k]) take_record(S, k, rec[k]);
+      if (!rc && rec[k]) take_record(S, k, rec[k], 1);
       cJSON_Delete(rec[k]);
     }
     free(rec);
     if (rc) return rc;
     good = (long)end;
   }
+  if (S->rank != 0) return CONING_OK;
   if ((rc = coning_outdir_direct(o, STATS_JOURNAL, S->job->resume, path,
                                  sizeof path, err)))
     return rc;
@@ -590,6 +604,73 @@ static int journal_open(stats *S, coning_err *err)
   if (!S->journal)
     return coning_errf(err, CONING_EIO, "%s: cannot open the journal: %s", path,
                        strerror(errno));
+  return CONING_OK;
+}
+
+/* ---- MPI ranks ------------------------------------------------------- */
+
+/* After a batch [k0, k1) (rc: this rank's coning_sweep_map return): the
+ * other ranks' finished cases to rank 0 as journal records (exact
+ * numbers, coning_sweep_journal_text), taken into its slots as if it had
+ * run them and journaled there. Collective; the same code on every rank. */
+static int share_batch(stats *S, size_t k0, size_t k1, int rc, coning_err *err)
+{
+  const coning_ranks *R = S->ranks;
+  const int all = R->max(R->ctx, rc);
+  size_t len = 0, cap = 0;
+  char *buf = NULL;
+  int grc = CONING_OK;
+  for (size_t k = k0; S->rank != 0 && k < k1 && !grc; k++) {
+    if (S->mine[k - k0] || S->st[k] < 0) continue;
+    cJSON *r = make_record(S, k);
+    char *t = r ? coning_sweep_journal_text(r) : NULL;
+    cJSON_Delete(r);
+    const size_t m = t ? strlen(t) : 0;
+    if (t && len + m + 2 > cap) {
+      char *nb = realloc(buf, cap = 2 * (len + m + 2));
+      if (!nb) free(buf);
+      buf = nb;
+    }
+    if (!t || !buf) {
+      grc = CONING_ENOMEM;
+    } else {
+      memcpy(buf + len, t, m);
+      buf[len + m] = '\n';
+      len += m + 1;
+    }
+    cJSON_free(t);
+  }
+  /* every rank gathers, even one out of memory (it sends nothing) */
+  char *text = NULL;
+  size_t tlen = 0;
+  int g =
+      R->gather(R->ctx, grc || !buf ? "" : buf, grc ? 0 : len, &text, &tlen);
+  free(buf);
+  if (!grc) grc = g;
+  coning_err e;
+  coning_err_clear(&e);
+  for (char *p = text, *q; !grc && p && *p; p = q ? q + 1 : NULL) {
+    q = strchr(p, '\n');
+    cJSON *o = cJSON_ParseWithLength(p, q ? (size_t)(q - p) : strlen(p));
+    if (coning_sweep_record_problem(o, S->n)) {
+      grc = CONING_EINTERNAL;
+    } else {
+      const size_t k =
+          (size_t)cJSON_GetObjectItemCaseSensitive(o, "case")->valuedouble;
+      take_record(S, k, o, 0);
+      if (S->journal) grc = journal_line(S->journal, o, &e);
+    }
+    cJSON_Delete(o);
+  }
+  free(text);
+  grc = R->max(R->ctx, grc);
+  if (rc) return rc;
+  if (all) return coning_errf(err, all, "statistics: another rank failed");
+  if (grc)
+    return grc == CONING_EIO && e.code
+               ? (*err = e, grc)
+               : coning_errf(err, grc,
+                             "statistics: gathering the ranks' cases failed");
   return CONING_OK;
 }
 
@@ -861,7 +942,29 @@ static int run(coning_job *job, coning_err *err)
   int rc = parse(&S, job->c, job, err);
   sstat *o = NULL;
   double *buf = NULL;
+  int collective = 0; /* every rank reaches the final agreement */
   if (rc) goto done;
+  S.rank = 0, S.size = 1;
+  if (job->ranks && job->ranks->size > 1) {
+    S.ranks = job->ranks;
+    S.rank = job->ranks->rank;
+    S.size = job->ranks->size;
+  } else {
+    /* under mpirun without ranks (built without MPI) every process would
+     * run every case into the same DIR: refused, as the sweep does */
+    const char *ws = getenv("OMPI_COMM_WORLD_SIZE");
+    if (!ws) ws = getenv("PMI_SIZE");
+    if (job->out && ws && atoi(ws) > 1) {
+      rc = coning_errf(err, CONING_EINPUT,
+                       "statistics: started by mpirun with %d ranks, but "
+                       "coning was built without MPI (-DCONING_WITH_MPI=OFF): "
+                       "each rank would run every case into the same "
+                       "directory; rebuild with -DCONING_WITH_MPI=ON or run "
+                       "without mpirun",
+                       atoi(ws));
+      goto done;
+    }
+  }
   S.n = coning_sweep_plan_ncases(S.plan);
   S.y = calloc(S.n * S.nr, sizeof *S.y);
   S.st = malloc(S.n * sizeof *S.st);
@@ -870,19 +973,25 @@ static int run(coning_job *job, coning_err *err)
   o = calloc(S.nr, sizeof *o);
   buf = malloc(S.n * sizeof *buf);
   S.skip = calloc(S.n, 1);
-  if (!S.y || !S.st || !S.emsg || !S.unit || !o || !buf || !S.skip) {
+  S.mine = calloc(S.n ? S.n : 1, 1);
+  if (!S.y || !S.st || !S.emsg || !S.unit || !o || !buf || !S.skip || !S.mine)
     rc = coning_errf(err, CONING_ENOMEM, "out of memory");
-    goto done;
-  }
-  for (size_t k = 0; k < S.n; k++)
+  for (size_t k = 0; !rc && k < S.n; k++)
     S.st[k] = -1;
-  if (job->resume && !job->out) {
+  if (!rc && job->resume && !job->out)
     rc = coning_errf(err, CONING_EINPUT,
                      "statistics: --resume needs the output directory of the "
                      "killed run (--out DIR)");
-    goto done;
+  /* rank 0 writes the journal; the others read it back for --resume */
+  if (!rc && job->out && (S.rank == 0 || job->resume))
+    rc = journal_open(&S, err);
+  if (S.size > 1) { /* no rank runs a case before every rank could start */
+    const int all = S.ranks->max(S.ranks->ctx, rc);
+    if (all && !rc)
+      rc = coning_errf(err, all, "statistics: another rank could not start");
+    collective = 1;
   }
-  if (job->out && (rc = journal_open(&S, err))) goto done;
+  if (rc) goto done;
   coning_sweep_opts so;
   memset(&so, 0, sizeof so);
   so.nthreads =
@@ -897,11 +1006,22 @@ static int run(coning_job *job, coning_err *err)
   while (done_n < S.n) {
     size_t m1 = done_n + batch < S.n ? done_n + batch : S.n;
     batch_ctx bc = {&S, done_n};
-    so.skip = S.skip + done_n; /* journaled by the killed run */
+    /* journaled by the killed run, or another rank's case */
+    for (size_t k = done_n; k < m1; k++)
+      S.mine[k - done_n] = S.skip[k] || (int)(k % (size_t)S.size) != S.rank;
+    so.skip = S.mine;
     so.done = case_done;
     rc = coning_sweep_map(m1 - done_n, run_batch_case, &bc, &so, NULL, err);
+    if (S.size > 1) rc = share_batch(&S, done_n, m1, rc, err);
     done_n = m1;
     if (rc) break;
+    if (S.rank != 0) { /* rank 0 decides for all */
+      const int r0 = S.ranks->bcast(S.ranks->ctx, 0);
+      const int stop = S.ranks->bcast(S.ranks->ctx, 0);
+      if (r0) rc = coning_errf(err, r0, "statistics: stopped on rank 0");
+      if (r0 || stop) break;
+      continue;
+    }
     /* a result missing or not numeric in every good case: the deck is
      * wrong (not the draws) */
     for (size_t k = 0; k < done_n && !rc; k++)
@@ -913,21 +1033,25 @@ static int run(coning_job *job, coning_err *err)
         rc = serr(&S, err, m >= 0 ? S.r[m].at : NULL, "statistics.results",
                   "%s%s", S.emsg[k], "");
       }
-    if (rc) break;
-    if ((rc = convert_limits(&S, err))) break;
-    if (!S.nstop) continue;
-    const double ts = omp_get_wtime();
-    reached = 1;
-    for (size_t w = 0; w < S.nstop; w++) {
-      const stoprule *r = &S.stop[w];
-      compute(&S, r->m, done_n, buf, &o[r->m]);
-      const coning_ci *c = stop_ci(r, &o[r->m]);
-      if (!(c->hi - c->lo <= r->width)) reached = 0;
+    if (!rc) rc = convert_limits(&S, err);
+    if (!rc && S.nstop) {
+      const double ts = omp_get_wtime();
+      reached = 1;
+      for (size_t w = 0; w < S.nstop; w++) {
+        const stoprule *r = &S.stop[w];
+        compute(&S, r->m, done_n, buf, &o[r->m]);
+        const coning_ci *c = stop_ci(r, &o[r->m]);
+        if (!(c->hi - c->lo <= r->width)) reached = 0;
+      }
+      tstat += omp_get_wtime() - ts;
     }
-    tstat += omp_get_wtime() - ts;
-    if (reached) break;
+    if (S.size > 1) { /* the other ranks wait for rank 0's decision */
+      S.ranks->bcast(S.ranks->ctx, rc);
+      S.ranks->bcast(S.ranks->ctx, rc == CONING_OK && S.nstop && reached);
+    }
+    if (rc || (S.nstop && reached)) break;
   }
-  if (rc == CONING_EINPUT) goto done;
+  if (S.rank != 0 || rc == CONING_EINPUT) goto done;
   size_t nok = 0;
   for (size_t k = 0; k < done_n; k++)
     nok += S.st[k] == CONING_OK;
@@ -954,6 +1078,9 @@ static int run(coning_job *job, coning_err *err)
   coning_summary_result(s, "width_reached", reached, "1",
                         "every statistics.stop width reached");
   coning_summary_result(s, "threads", so.nthreads, "1", NULL);
+  if (S.size > 1)
+    coning_summary_result(s, "ranks", S.size, "1",
+                          "MPI ranks (each ran every size-th case)");
   coning_summary_result(s, "wall", omp_get_wtime() - t0, "s", NULL);
   coning_summary_result(s, "wall_statistics", tstat, "s",
                         "of which computing the statistics");
@@ -1021,6 +1148,13 @@ static int run(coning_job *job, coning_err *err)
                      S.n, what);
   }
 done:
+  if (collective) { /* every rank ends with rank 0's status */
+    const int r0 = S.ranks->bcast(S.ranks->ctx, rc);
+    if (S.rank != 0 && r0 && !rc)
+      rc = coning_errf(err, r0,
+                       "statistics: stopped on rank 0 (its error is "
+                       "reported there)");
+  }
   free(o);
   free(buf);
   stats_free(&S);

@@ -79,7 +79,7 @@ if command -v mpirun >/dev/null 2>&1 && ldd "$CONING" | grep -q libmpi; then
     fail "mpirun -n 3"
   cmp "$W/full/results.csv" "$W/mpi/results.csv" ||
     fail "3-rank results.csv differs from one process"
-  # only sweep splits cases: any other analysis under mpirun is refused
+  # only sweep and statistics split cases: a simulate under mpirun is refused
   OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe --allow-run-as-root \
     "$CONING" run "$SRC/examples/aec/gyrostat_rigid.yaml" --out "$W/mpi1" \
     --quiet 2>"$W/mpi1.err"
