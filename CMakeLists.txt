@@ -143,6 +143,9 @@ endforeach()
 # the golden record runs every example deck (84 with the spinner's): ~2 min
 # on an idle 2-core machine, over 300 s when it shares a loaded one
 set_tests_properties(cli_golden_summaries PROPERTIES TIMEOUT 900)
+# every example's outputs and reports (one headless Chromium): 2.5-4.8 min
+# on the shared 2-core machine, over 300 s at load 7
+set_tests_properties(cli_example_outputs PROPERTIES TIMEOUT 900)
 
 if(CONING_FUZZ)
   add_subdirectory(tests/fuzz)
