@@ -4,9 +4,10 @@ compares (wall-clock times, the version, the deck path and docs left
 out). The CLI runs in a subprocess while the package runs the same deck
 in this process, so the two share the machine's two cores.
 
-Where the run has a time series in memory, it is checked against the
-CLI's timeseries.csv too: same rows, and each column in SI times the
-model's display scale equal to the CSV's value to its 10 printed digits
+Where the CLI writes a main time series (MAIN_SERIES), the run must have
+it in memory too, and it is checked against the CLI's file: same rows,
+and each column in SI times its display scale equal to the CSV's value
+to its 10 printed digits
 (a second, independent path: the CSV writer formats the display values
 with %.10g, so the tolerance is half a unit in the 10th digit)."""
 import csv
@@ -21,6 +22,20 @@ import coning
 from conftest import CLI, example_decks, leaves
 
 DECKS = example_decks()
+
+# the main series' file of each analysis that writes one: simulate, the
+# stability runs, roll_resonance and despin (mode run) timeseries.csv, the
+# projectile trajectory trajectory.csv, flex_response (history: true) the
+# deck's case history.csv; the others' CSVs are not coning.run's series
+MAIN_SERIES = {"simulate": "timeseries.csv",
+               "missile_stability": "timeseries.csv",
+               "projectile_stability": "timeseries.csv",
+               "roll_resonance": "timeseries.csv",
+               "despin": "timeseries.csv",
+               "trajectory": "trajectory.csv",
+               "flex_response": "history.csv"}
+# analyses whose series has columns of their own (not the model's outputs)
+OWN_COLUMNS = {"despin"}
 
 
 def test_every_example_is_found():
@@ -46,12 +61,10 @@ def test_example_same_summary_as_cli(deck, tmp_path):
     got = leaves(r.summary_text)
     assert got == want
     assert r.status == "ok"
-    # the main series' file: simulate and the stability runs write
-    # timeseries.csv, the projectile trajectory trajectory.csv
-    for name in ("timeseries.csv", "trajectory.csv"):
-        if r.timeseries is not None and (out / name).exists():
-            _same_series(r, out / name)
-            break
+    name = MAIN_SERIES.get(r.analysis)
+    if name is not None and (out / name).exists():
+        assert r.timeseries is not None, (r.analysis, name)
+        _same_series(r, out / name)
 
 
 def _same_series(r, path):
@@ -59,7 +72,8 @@ def _same_series(r, path):
     # spinner's dampers) depend on the case, not only on the catalogue
     scale = r.timeseries.attrs["display_scale"]
     cat = coning.model(r.model)
-    if not any(p["type"].startswith("record") for p in cat["parameters"]):
+    if r.analysis not in OWN_COLUMNS and not any(
+            p["type"].startswith("record") for p in cat["parameters"]):
         assert all(scale[o["name"]] == o["display_scale"]
                    for o in cat["outputs"])
     with open(path) as fh:

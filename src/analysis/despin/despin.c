@@ -50,9 +50,13 @@
 #include "coning/history.h"
 #include "coning/despin_avg.h"
 #include "coning/plot.h"
+#include "coning/timeseries.h"
 
 enum { MODE_RUN = 0, MODE_AVOID, MODE_ESCAPE, MODE_FIG9 };
 enum { FIG9_MAX = 6, PHASE_MAX = 64, SERIES_CAP = 20000 };
+/* timeseries.csv (and the in-memory series): t, theta, omega1, Omega,
+ * P_alpha, T_alpha, energy, plat_rate, D, ydot */
+enum { NTS = 10 };
 
 typedef struct {
   coning_run_settings run;
@@ -150,6 +154,7 @@ typedef struct {
   const ds_settings *s;
   ds_result *r;
   coning_csv *csv;
+  coning_timeseries *series; /* the job's in-memory series, or NULL */
   coning_err *err;
   double out[CONING_DESPIN_NOUT];
   /* window accumulator */
@@ -266,17 +271,35 @@ static int sample(double t, const double y[], size_t dim, void *vc)
         L1v, L3v};
     coning_history_add(r->h, v);
   }
+  if (x->series) {
+    /* the timeseries.csv columns in SI (mode_run's si_units; the CSV row
+     * below is these times its scale) */
+    const double si[NTS] = {t,
+                            th,
+                            o[CONING_DESPIN_O_OMEGA1],
+                            o[CONING_DESPIN_O_OMEGA],
+                            o[CONING_DESPIN_O_PALPHA],
+                            T,
+                            o[CONING_DESPIN_O_ENERGY],
+                            o[CONING_DESPIN_O_PLAT],
+                            D,
+                            o[CONING_DESPIN_O_YDOT]};
+    if (coning_timeseries_append(x->series, si, x->err)) {
+      x->failed = x->err->code;
+      return -1;
+    }
+  }
   if (x->csv) {
-    double row[10] = {t,
-                      th * 180.0 / M_PI,
-                      o[CONING_DESPIN_O_OMEGA1],
-                      o[CONING_DESPIN_O_OMEGA],
-                      o[CONING_DESPIN_O_PALPHA] / CONING_SLUG_FT2,
-                      T / CONING_FT_LBF,
-                      o[CONING_DESPIN_O_ENERGY] / CONING_FT_LBF,
-                      o[CONING_DESPIN_O_PLAT],
-                      D,
-                      o[CONING_DESPIN_O_YDOT]};
+    double row[NTS] = {t,
+                       th * 180.0 / M_PI,
+                       o[CONING_DESPIN_O_OMEGA1],
+                       o[CONING_DESPIN_O_OMEGA],
+                       o[CONING_DESPIN_O_PALPHA] / CONING_SLUG_FT2,
+                       T / CONING_FT_LBF,
+                       o[CONING_DESPIN_O_ENERGY] / CONING_FT_LBF,
+                       o[CONING_DESPIN_O_PLAT],
+                       D,
+                       o[CONING_DESPIN_O_YDOT]};
     if (coning_csv_row(x->csv, row, x->err)) {
       x->failed = x->err->code;
       return -1;
@@ -342,9 +365,11 @@ static const char *outcome(const ds_result *r)
 }
 
 /* Integrate p (a copy the caller owns) with the case's model and
- * settings; fills r. keep: keep a series for plots. csv may be NULL. */
+ * settings; fills r. keep: keep a series for plots. csv and series (begun
+ * with the timeseries.csv columns) may be NULL. */
 static int one_run(const coning_case *c, const coning_despin_params *p,
-                   coning_csv *csv, int keep, ds_result *r, coning_err *err)
+                   coning_csv *csv, coning_timeseries *series, int keep,
+                   ds_result *r, coning_err *err)
 {
   const ds_settings *s = c->s;
   const coning_model *m = c->model;
@@ -365,6 +390,7 @@ static int one_run(const coning_case *c, const coning_despin_params *p,
   ds_ctx x;
   memset(&x, 0, sizeof x);
   x.m = m, x.p = p, x.s = s, x.r = r, x.csv = csv, x.err = err;
+  x.series = series;
   x.sw = coning_integ_ws(w); /* reset to its start by the run */
   coning_integ_stats st;
   rc = coning_integ_run(w, y0, sample, &x, NULL, &st, err);
@@ -577,34 +603,54 @@ static int mode_run(coning_job *job, coning_err *err)
   coning_csv *csv = NULL;
   ds_result r;
   int rc;
+  static const char *const names[NTS] = {
+      "t",       "theta",  "omega1",    "Omega", "P_alpha",
+      "T_alpha", "energy", "plat_rate", "D",     "ydot"};
+  static const char *const units[NTS] = {
+      "s",      "deg",    "rad/s", "rad/s", "slug ft^2/s",
+      "ft lbf", "ft lbf", "rad/s", "1",     "1"};
+  /* the model's own meanings where the column is one of its outputs */
+  const coning_quantity *q = c->model->outputs;
+  const int has = c->model->noutputs == CONING_DESPIN_NOUT;
+  const char *docs[NTS] = {
+      "time since the start of the run",
+      has ? q[CONING_DESPIN_O_THETA].doc : "nutation angle theta",
+      has ? q[CONING_DESPIN_O_OMEGA1].doc : "platform spin omega1",
+      has ? q[CONING_DESPIN_O_OMEGA].doc : "rotor rate Omega",
+      has ? q[CONING_DESPIN_O_PALPHA].doc : "rotor momentum P_alpha",
+      "motor torque T_alpha on the rotor",
+      has ? q[CONING_DESPIN_O_ENERGY].doc : "kinetic energy",
+      has ? q[CONING_DESPIN_O_PLAT].doc : NULL,
+      "D = Lambda_alpha - Lambda_phi (resonance at D = 0)",
+      has ? q[CONING_DESPIN_O_YDOT].doc : NULL};
+  /* the same columns in memory: SI values, the CSV's units as display */
+  static const char *const si_units[NTS] = {
+      "s", "rad", "rad/s", "rad/s", "kg m^2/s", "N m", "J", "rad/s", "1", "1"};
+  const double scale[NTS] = {1,
+                             180.0 / M_PI,
+                             1,
+                             1,
+                             1.0 / CONING_SLUG_FT2,
+                             1.0 / CONING_FT_LBF,
+                             1.0 / CONING_FT_LBF,
+                             1,
+                             1,
+                             1};
+  if (job->series) {
+    rc = coning_timeseries_begin(job->series, NTS, names, si_units, docs, err);
+    for (size_t j = 0; j < NTS && !rc; j++)
+      rc = coning_timeseries_set_display(job->series, j, units[j], scale[j],
+                                         err);
+    if (rc) return rc;
+  }
   if (job->out) {
-    static const char *const names[] = {
-        "t",       "theta",  "omega1",    "Omega", "P_alpha",
-        "T_alpha", "energy", "plat_rate", "D",     "ydot"};
-    static const char *const units[] = {
-        "s",      "deg",    "rad/s", "rad/s", "slug ft^2/s",
-        "ft lbf", "ft lbf", "rad/s", "1",     "1"};
-    /* the model's own meanings where the column is one of its outputs */
-    const coning_quantity *q = c->model->outputs;
-    const int has = c->model->noutputs == CONING_DESPIN_NOUT;
-    const char *docs[] = {
-        "time since the start of the run",
-        has ? q[CONING_DESPIN_O_THETA].doc : "nutation angle theta",
-        has ? q[CONING_DESPIN_O_OMEGA1].doc : "platform spin omega1",
-        has ? q[CONING_DESPIN_O_OMEGA].doc : "rotor rate Omega",
-        has ? q[CONING_DESPIN_O_PALPHA].doc : "rotor momentum P_alpha",
-        "motor torque T_alpha on the rotor",
-        has ? q[CONING_DESPIN_O_ENERGY].doc : "kinetic energy",
-        has ? q[CONING_DESPIN_O_PLAT].doc : NULL,
-        "D = Lambda_alpha - Lambda_phi (resonance at D = 0)",
-        has ? q[CONING_DESPIN_O_YDOT].doc : NULL};
-    if ((rc = coning_csv_open(job->out, "timeseries.csv", 10, names, units,
+    if ((rc = coning_csv_open(job->out, "timeseries.csv", NTS, names, units,
                               &csv, err)))
       return rc;
     if ((rc = coning_csv_describe(csv, docs, err)))
       return coning_csv_end(csv, rc, err);
   }
-  rc = one_run(c, &p, csv, job->out && s->plots, &r, err);
+  rc = one_run(c, &p, csv, job->series, job->out && s->plots, &r, err);
   report(job->summary, "", &r, p.H);
   if (csv) rc = coning_csv_end(csv, rc, err);
   if (!rc && job->out) rc = write_windows(job, "despin_windows.csv", &r, err);
@@ -659,7 +705,7 @@ static int mode_avoid(coning_job *job, coning_err *err)
       p.t_on = 0;
       p.t_off = fabs(y0[CONING_DESPIN_PALPHA] / p.T_alpha);
       ds_result r;
-      rc = one_run(c, &p, NULL, 0, &r, err);
+      rc = one_run(c, &p, NULL, NULL, 0, &r, err);
       if (rc) {
         coning_err_prefix(err, "avoid run %s, alpha0 = %g rad: ", tag[f],
                           p.alpha0);
@@ -763,8 +809,8 @@ static int escape_scan(coning_job *job, coning_err *err)
     pc.torque = CONING_DESPIN_T_CONSTANT;
     ds_result re, rcst;
     memset(&re, 0, sizeof re);
-    rc = one_run(c, &pc, NULL, 0, &rcst, err);
-    if (!rc) rc = one_run(c, &pe, NULL, 0, &re, err);
+    rc = one_run(c, &pc, NULL, NULL, 0, &rcst, err);
+    if (!rc) rc = one_run(c, &pe, NULL, NULL, 0, &re, err);
     if (rc) {
       coning_err_prefix(err, "escape scan, alpha0 = %g rad: ", pe.alpha0);
     } else {
@@ -817,8 +863,8 @@ static int mode_escape(coning_job *job, coning_err *err)
   /* reference: the same despin with the torque left on */
   pc.torque = CONING_DESPIN_T_CONSTANT;
   const int keep = job->out && s->plots;
-  int rc = one_run(c, &pc, NULL, keep, &rcst, err);
-  if (!rc) rc = one_run(c, &pe, NULL, keep, &re, err);
+  int rc = one_run(c, &pc, NULL, NULL, keep, &rcst, err);
+  if (!rc) rc = one_run(c, &pe, NULL, NULL, keep, &re, err);
   report(job->summary, "constant_", &rcst, pc.H);
   report(job->summary, "escape_", &re, pe.H);
   if (!rc && s->esc_nphase > 1) rc = escape_scan(job, err);
@@ -886,7 +932,7 @@ static int mode_fig9(coning_job *job, coning_err *err)
   const ds_settings *s = c->s;
   coning_despin_params p = *(const coning_despin_params *)c->p;
   ds_result r;
-  int rc = one_run(c, &p, NULL, job->out != NULL, &r, err);
+  int rc = one_run(c, &p, NULL, NULL, job->out != NULL, &r, err);
   report(job->summary, "", &r, p.H);
   if (rc || !job->out) goto out;
   if ((rc = write_windows(job, "fig9_windows.csv", &r, err))) goto out;

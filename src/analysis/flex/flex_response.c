@@ -32,6 +32,7 @@
 #include "coning/analysis.h"
 #include "coning/flex.h"
 #include "coning/plot.h"
+#include "coning/timeseries.h"
 
 #define ARCSEC (180.0 * 3600.0 / M_PI)
 
@@ -210,6 +211,7 @@ typedef struct {
   double th2_min, th2_max; /* extremes of theta2, rad */
   double *out;             /* model outputs */
   coning_csv *csv;
+  coning_timeseries *series; /* the job's in-memory series, or NULL */
   double *row;
   coning_err *err;
   int failed;
@@ -236,6 +238,9 @@ static int hsample(double t, const double y[], size_t dim, void *vc)
   h->th2_min = fmin(h->th2_min, h->out[1]);
   h->th2_max = fmax(h->th2_max, h->out[1]);
   h->peak[H_CONE] = 0.5 * (h->th2_max - h->th2_min);
+  if (h->series &&
+      coning_timeseries_append_t(h->series, t, h->out, m->noutputs, h->err))
+    return h->failed = 1, -1;
   if (h->csv &&
       coning_model_csv_row(h->csv, m, m->noutputs, t, h->out, h->row, h->err))
     return h->failed = 1, -1;
@@ -249,10 +254,11 @@ static int hsample(double t, const double y[], size_t dim, void *vc)
 }
 
 /* Integrate p with the run settings; peaks into peak[H_N]. With out, write
- * DIR/name.csv and a plot. */
+ * DIR/name.csv and a plot; with series, fill it (SI, the model's display
+ * units) with the same rows. */
 static int history(const coning_flex_params *p, const resp_settings *s,
-                   coning_outdir *out, const char *name, double peak[H_N],
-                   coning_err *err)
+                   coning_outdir *out, const char *name,
+                   coning_timeseries *series, double peak[H_N], coning_err *err)
 {
   const coning_model *m = &coning_model_flexible_dualspin;
   coning_integ_opts o;
@@ -269,6 +275,9 @@ static int history(const coning_flex_params *p, const resp_settings *s,
   double *y0 = buf, *y1 = buf + dim;
   h.out = y1 + dim;
   h.row = h.out + m->noutputs + 1;
+  if (series && (rc = coning_timeseries_begin_model(series, m, p, err)))
+    goto done;
+  h.series = series;
   if (out) {
     char fn[96];
     snprintf(fn, sizeof fn, "%s.csv", name);
@@ -518,7 +527,7 @@ static int fig5(coning_job *job, const coning_flex_params *p,
         rc = coning_flex_rederive(&q, err);
       }
       double pk[H_N];
-      if (!rc) rc = history(&q, &s2, NULL, "fig5", pk, err);
+      if (!rc) rc = history(&q, &s2, NULL, "fig5", NULL, pk, err);
       if (rc) break;
       g[c * n + k] = pk[H_GAMMA] * ARCSEC;
       if (csv) {
@@ -601,7 +610,8 @@ static int resp_run(coning_job *job, coning_err *err)
   if (s->history) {
     double pk[H_N];
     const char *mine = p->sampled ? "sampled" : "continuous";
-    if ((rc = history(p, s, job->out, "history", pk, err))) return rc;
+    if ((rc = history(p, s, job->out, "history", job->series, pk, err)))
+      return rc;
     res_peaks(sm, "peak", pk);
     coning_summary_result_text(sm, "sensing", mine);
     if (s->compare && p->control != CONING_FLEX_NOCTRL) {
@@ -609,7 +619,7 @@ static int resp_run(coning_job *job, coning_err *err)
       o.sampled = !p->sampled;
       int r2 = coning_flex_rederive(&o, err);
       double pk2[H_N];
-      if (!r2) r2 = history(&o, s, job->out, "history_other", pk2, err);
+      if (!r2) r2 = history(&o, s, job->out, "history_other", NULL, pk2, err);
       if ((rc = r2)) return rc;
       res_peaks(sm, p->sampled ? "continuous" : "sampled", pk2);
     }
@@ -617,7 +627,7 @@ static int resp_run(coning_job *job, coning_err *err)
       coning_flex_params t;
       double pk3[H_N];
       if (!(rc = variant2(&t, p, OFF(theta_ps), s->tilt, (size_t)-1, 0, err)))
-        rc = history(&t, s, NULL, "tilt", pk3, err);
+        rc = history(&t, s, NULL, "tilt", NULL, pk3, err);
       if (rc) return rc;
       res_peaks(sm, "tilt_peak", pk3);
     }

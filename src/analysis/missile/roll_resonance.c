@@ -21,6 +21,7 @@
 #include "coning/missile.h"
 #include "coning/plot.h"
 #include "coning/limits.h"
+#include "coning/timeseries.h"
 
 typedef struct {
   coning_run_settings run;
@@ -53,6 +54,7 @@ enum { NB = 6 }; /* t, lambda, Theta deg, Theta/Theta_T, phi deg, p */
 typedef struct {
   const coning_missile_params *p;
   coning_csv *csv;
+  coning_timeseries *series; /* the job's in-memory series, or NULL */
   coning_err *err;
   double out[8], row[9];
   coning_history *h; /* for plots: t, lambda, Theta, Theta/T, phi, p */
@@ -68,6 +70,11 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   const coning_model *m = &coning_model_missile_roll;
   m->output(t, y, x->p, x->ws, x->out);
   memcpy(x->last, x->out, sizeof x->last);
+  if (x->series &&
+      coning_timeseries_append_t(x->series, t, x->out, m->noutputs, x->err)) {
+    x->failed = 1;
+    return -1;
+  }
   if (x->csv) {
     if (coning_model_csv_row(x->csv, m, m->noutputs, t, x->out, x->row,
                              x->err)) {
@@ -87,10 +94,12 @@ static int sample(double t, const double y[], size_t dim, void *vc)
   return 0;
 }
 
-/* Integrate missile_roll for parameters p; histories into x. */
+/* Integrate missile_roll for parameters p; histories into x. series: the
+ * job's in-memory series to fill (the case that writes timeseries.csv), or
+ * NULL (the reference run). */
 static int run_case(coning_job *job, const rr_settings *s,
                     const coning_missile_params *p, const char *csvname,
-                    run_ctx *x, coning_err *err)
+                    coning_timeseries *series, run_ctx *x, coning_err *err)
 {
   const coning_model *m = &coning_model_missile_roll;
   coning_integ_opts o;
@@ -101,6 +110,9 @@ static int run_case(coning_job *job, const rr_settings *s,
   coning_integ *w = coning_integ_alloc(m, p, &o, err);
   if (!w) return err->code;
   x->ws = coning_integ_ws(w);
+  if (series && (rc = coning_timeseries_begin_model(series, m, p, err)))
+    goto out;
+  x->series = series;
   if (job->out) {
     if ((rc = coning_model_csv_open(job->out, csvname, m, m->noutputs, &x->csv,
                                     err)))
@@ -306,7 +318,8 @@ static int rr_run(coning_job *job, coning_err *err)
   }
 
   /* ---- integration: the case and the reference without CG offset ---- */
-  if ((rc = run_case(job, s, p, "timeseries.csv", &x, err))) goto out;
+  if ((rc = run_case(job, s, p, "timeseries.csv", job->series, &x, err)))
+    goto out;
   const double lf = x.last[4];
   coning_summary_result(S, "lambda_final", lf, "1", "p/p_crit at t_end");
   coning_summary_result(S, "Theta_ratio_final", x.last[5], "1",
@@ -357,7 +370,7 @@ static int rr_run(coning_job *job, coning_err *err)
   coning_missile_params pr = *p;
   if (s->reference) {
     pr.y_cg = 0.0, pr.Ky = 0.0;
-    if ((rc = run_case(job, s, &pr, "reference.csv", &xr, err))) goto out;
+    if ((rc = run_case(job, s, &pr, "reference.csv", NULL, &xr, err))) goto out;
     coning_summary_result(S, "lambda_final_reference", xr.last[4], "1",
                           "p/p_crit at t_end without CG offset");
   }
