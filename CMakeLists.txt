@@ -88,6 +88,21 @@ file(GLOB CONING_CLI_SRC CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(coning_cli ${CONING_CLI_SRC})
 set_target_properties(coning_cli PROPERTIES OUTPUT_NAME coning)
 target_link_libraries(coning_cli PRIVATE coning)
+# a Debug build under ASan runs the longest C tests (spinner_test) 5-10x
+# slower than RelWithDebInfo
+if(CONING_SANITIZE)
+  set(CONING_TEST_TIMEOUT 900)
+else()
+  set(CONING_TEST_TIMEOUT 300)
+endif()
+if(CONING_SANITIZE)
+  # LeakSanitizer's exit-time scan crashes (its tracer takes SIGSEGV) once
+  # PLplot/cairo have been dlopen'ed mid-run; loaded at start, as before the
+  # plugin split, the scan works, so sanitised CLIs link the plot library
+  # (coning_plot_write's dlopen then finds it already loaded)
+  target_link_libraries(coning_cli PRIVATE -Wl,--no-as-needed coning_plot
+                        -Wl,--as-needed)
+endif()
 target_include_directories(coning_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # opened at run time, built with the command
 add_dependencies(coning_cli ${CONING_PLUGINS})
@@ -121,7 +136,7 @@ foreach(src ${CONING_TESTS})
     CONING_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     CONING_CLI="$<TARGET_FILE:coning_cli>")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 300
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${CONING_TEST_TIMEOUT}
     ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
 endforeach()
 # The allocation counter interposes malloc and pthread_mutex_lock for the
